@@ -1,0 +1,101 @@
+// One pick attempt: depth frame -> plan -> grasp in the world -> checks ->
+// above the grasp, down along the approach, close, lift, carry, release.
+// Written once against trial/interfaces.hpp; a Referee (the simulator's
+// physics, or a person at the real cell) says what happened to the objects.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "binpick/core/planner.hpp"
+#include "binpick/trial/interfaces.hpp"
+#include "binpick/trial/record.hpp"
+
+namespace binpick::trial {
+
+/// The motion of an attempt, in metres, newtons and seconds.
+struct AttemptConfig {
+  double approach_height_m = 0.12;   ///< pre-grasp: this far above the grasp along -approach, [0.02, 0.5]
+  double lift_height_m = 0.30;       ///< lift the TCP to this height above the floor, [0.05, 1]
+  double grip_force_n = 60.0;        ///< [20, 235]
+  double opening_margin_m = 0.02;    ///< open this much wider than the planned opening, [0, 0.1]
+  double descent_force_limit_n = 30; ///< guarded descent stops above this contact force, (0, 1000]
+  double floor_clearance_m = 0.008;  ///< lowest TCP height above the floor, [0, 0.1]
+  double wall_clearance_m = 0.005;   ///< footprint kept this far inside the walls, [0, 0.1]
+  double finger_thickness_m = 0.012; ///< finger extent along the closing direction, (0, 0.05]
+  double finger_width_m = 0.022;     ///< finger extent across it, (0, 0.1]
+  double min_finger_depth_m = 0.015; ///< fingertips at least this far below the palm point, [0, 0.1]
+  /// Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+/// The objects as the referee sees them (simulation: from the physics).
+struct ObjectView {
+  std::string name;
+  bool in_task_space = false;  ///< resting in the task-space (inside the bin or over the table area)
+  bool in_drop_box = false;
+  bool in_gripper = false;     ///< touching both fingers, or lifted clear of the task-space in the gripper
+  bool finite = true;
+};
+
+class Referee {
+ public:
+  virtual ~Referee() = default;
+  virtual std::vector<ObjectView> objects() const = 0;
+  /// Lets time pass with the arm still (objects settle, a released object falls).
+  virtual void wait(double seconds) = 0;
+  /// A simulation failure since the last call ("" when none): NaN, contact
+  /// buffer overflow, a MuJoCo warning.
+  virtual std::string failure() = 0;
+  /// Simulated (or wall) time now [s].
+  virtual double time_s() const = 0;
+};
+
+/// Everything the attempt drives.
+struct Cell {
+  DepthSource* depth = nullptr;
+  Arm* arm = nullptr;
+  Gripper* gripper = nullptr;
+  Referee* referee = nullptr;
+  Workspace workspace;
+};
+
+/// The waypoints of a grasp: TCP poses in the world, z along the approach,
+/// x along the closing direction.
+struct GraspMotion {
+  Eigen::Isometry3d pre_grasp = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d lift = Eigen::Isometry3d::Identity();
+  double opening_m = 0.0;
+};
+/// Waypoints for `grasp`: the TCP goes to the palm point plus the finger depth
+/// (at least min_finger_depth_m), never below floor_clearance_m; its yaw is
+/// turned by half a turn when that keeps the wrist nearer `current_yaw_rad`
+/// (a parallel gripper is symmetric).
+GraspMotion grasp_motion(const Grasp& grasp, const AttemptConfig& config, const Workspace& workspace,
+                         double current_yaw_rad);
+
+/// Whether the fingers' footprint at the grasp (opened to opening_m) stays
+/// inside the bin walls; always true without walls. `why` says which corner
+/// and wall when not.
+bool footprint_clear(const GraspMotion& motion, const AttemptConfig& config, const Workspace& workspace,
+                     std::string* why);
+
+/// What plan() is called with for the next attempt (the K to use, the seed).
+struct AttemptPlan {
+  PlanConfig config;
+  std::uint64_t seed = 0;
+};
+
+/// Runs one attempt. `on_plan` (optional) sees the frame and the plan result,
+/// e.g. to draw the stages. Never throws for expected outcomes; a failure of
+/// the simulation is reported as Outcome::kError.
+AttemptRecord run_attempt(Cell& cell, const AttemptPlan& plan, const AttemptConfig& config, int attempt_number,
+                          const std::function<void(const DepthFrame&, const PlanResult&)>& on_plan = {});
+
+}  // namespace binpick::trial

@@ -1,0 +1,114 @@
+// What one grasp attempt and one clear-the-bin run leave behind: the records
+// the metrics, the logs and the tables are computed from. Plain data, no
+// simulator: a real-hardware run writes the same records.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace binpick::trial {
+
+/// How an attempt ended. Every failure has its own reason.
+enum class Outcome {
+  kSuccess,          ///< the object ended in the drop box
+  kNoGrasp,          ///< the planner found no grasp
+  kUnreachable,      ///< no inverse-kinematics solution for a waypoint
+  kWallCollision,    ///< the gripper's footprint at the grasp would hit the bin walls (checked before moving)
+  kCollision,        ///< the gripper hit the bin, the table or a pile it could not enter on the way down
+  kClosedOnNothing,  ///< the fingers closed without an object between them
+  kSlipped,          ///< an object was held after closing but lost while lifting or carrying
+  kDroppedOutside,   ///< held to the drop box but it landed elsewhere
+  kError,            ///< the simulation failed (NaN, contact overflow, warning): the run stops
+};
+/// "success", "no_grasp", "unreachable", "wall_collision", "collision",
+/// "closed_on_nothing", "slipped", "dropped_outside", "error".
+const char* to_string(Outcome outcome);
+std::optional<Outcome> outcome_from_string(const std::string& name);
+/// Every outcome in declaration order.
+std::vector<Outcome> all_outcomes();
+
+/// One attempt, as logged.
+struct AttemptRecord {
+  int attempt = 0;          ///< 1-based within its run
+  std::uint64_t seed = 0;   ///< the planner's seed for this attempt
+  std::string planner;      ///< "gdi", "random", ...
+  Outcome outcome = Outcome::kNoGrasp;
+  std::string reason;       ///< readable detail (the planner's reason, the IK waypoint, ...)
+  std::string object;       ///< the object picked or last held; empty when none
+  double score = 0.0;       ///< the chosen grasp's planner score
+  Eigen::Vector3d grasp_position_m = Eigen::Vector3d::Zero();  ///< palm point, world
+  double grasp_yaw_rad = 0.0;     ///< closing direction about world z
+  double opening_m = 0.0;         ///< planned opening
+  int knocked_out = 0;            ///< other objects that left the task-space during the attempt
+  int remaining = 0;              ///< objects in the task-space after the attempt
+  double plan_ms = 0.0;           ///< wall time of plan()
+  double render_ms = 0.0;         ///< wall time of the depth frame
+  double attempt_ms = 0.0;        ///< wall time of the whole attempt
+  double sim_time_s = 0.0;        ///< simulated time of the attempt
+  bool success() const { return outcome == Outcome::kSuccess; }
+};
+
+/// When a run stops.
+struct RunLimits {
+  int max_attempts = 0;              ///< 0: 2 x the objects spawned (+ 2); else [1, 1000]
+  int max_consecutive_failures = 5;  ///< [1, 1000]
+  /// The cap for a run of `objects`: max_attempts, or 2 n + 2 when 0.
+  int attempt_cap(int objects) const;
+  /// Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+/// Why a run stopped.
+enum class RunEnd { kCleared, kAttemptCap, kFailureCap, kError };
+const char* to_string(RunEnd end);
+
+/// One clear-the-bin run.
+struct RunRecord {
+  std::string experiment;
+  std::string planner;
+  int repeat = 0;                ///< 0-based
+  std::uint64_t scene_seed = 0;
+  int objects = 0;               ///< spawned in the task-space
+  RunLimits limits;
+  RunEnd end = RunEnd::kCleared;
+  std::string error;             ///< when end == kError
+  std::vector<std::string> object_names;
+  std::vector<AttemptRecord> attempts;
+  double wall_s = 0.0;
+};
+
+/// The paper's measures of one run, and the VGN/GIGA ones.
+///   NoT   = objects spawned (the trials counted)
+///   OP    = successes within the first NoT attempts
+///   MT    = attempts to clear the task-space; the attempt cap when it did not clear
+///   alpha = OP / NoT, beta = NoT / MT
+///   GSR   = successes / attempts, DR = objects picked / objects spawned
+struct RunMetrics {
+  int not_ = 0;
+  int op = 0;
+  int mt = 0;
+  bool cleared = false;
+  double alpha = 0.0;   ///< fraction, [0, 1]
+  double beta = 0.0;    ///< fraction, (0, 1]
+  int attempts = 0;
+  int successes = 0;
+  double gsr = 0.0;     ///< fraction
+  double dr = 0.0;      ///< fraction
+};
+RunMetrics metrics(const RunRecord& run);
+/// The same from the raw counts (for the paper's own rows): NoT, OP, MT.
+RunMetrics metrics_from_counts(int not_, int op, int mt);
+
+/// Mean and a 95% confidence interval (Student t) over repeats.
+struct MeanCi {
+  double mean = 0.0;
+  double half_width = 0.0;  ///< 0 for a single value
+  int n = 0;
+};
+MeanCi mean_ci95(const std::vector<double>& values);
+
+}  // namespace binpick::trial

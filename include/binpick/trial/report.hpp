@@ -1,0 +1,65 @@
+// The results of trials as files: the per-attempt log (CSV and JSON lines),
+// per-run metrics, and Markdown tables laid out like the paper's Tables I, II
+// and III with the paper's numbers beside binpick's.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "binpick/trial/record.hpp"
+
+namespace binpick::trial {
+
+/// The paper's row for an experiment (Tables I and II), when it has one.
+struct PaperRow {
+  int not_ = 0;
+  int op = 0;
+  int mt = 0;
+  double alpha_pct = 0.0;  ///< as printed in the paper
+  double beta_pct = 0.0;
+};
+
+/// What one experiment is, for the tables.
+struct ExperimentSummaryInput {
+  std::string name;         ///< e.g. "table1_clutter_red_11"
+  std::string table;        ///< "I", "II" or "III"
+  std::string label;        ///< the paper's environment column, e.g. "Clutter(Red)"
+  std::string arrangement;  ///< "clutter" or "separated"
+  std::optional<PaperRow> paper;
+  std::vector<RunRecord> runs;  ///< every planner and repeat of the experiment
+};
+
+/// Header lines that every results file carries (as comments in CSV and
+/// Markdown, as an object in JSON).
+struct ReportProvenance {
+  std::string version;
+  std::string git_commit;
+  std::string command;
+  nlohmann::json configuration;  ///< the experiments as run, seeds included
+};
+
+/// attempts.csv: one line per attempt of every run, in run order.
+/// Columns: experiment, planner, repeat, scene_seed, attempt, seed, outcome,
+/// reason, object, score, grasp x y z [m], yaw [rad], opening [m],
+/// knocked_out, remaining, plan_ms, render_ms, attempt_ms, sim_time_s.
+/// Timing columns are wall times and differ between machines; everything
+/// else is a function of the seeds.
+std::string attempts_csv(const ReportProvenance& provenance, const std::vector<RunRecord>& runs);
+/// attempts.jsonl: the same, one JSON object per line; the first line is the
+/// provenance.
+std::string attempts_jsonl(const ReportProvenance& provenance, const std::vector<RunRecord>& runs);
+/// runs.csv: one line per run with its metrics and end.
+std::string runs_csv(const ReportProvenance& provenance, const std::vector<RunRecord>& runs);
+/// tables.md: Table I (clutter), Table II (separated), Table III (planners in
+/// clutter and separated), each binpick's mean and 95% CI over repeats beside
+/// the paper's row, plus the failure reasons per planner.
+std::string tables_markdown(const ReportProvenance& provenance, const std::vector<ExperimentSummaryInput>& experiments);
+
+/// The attempt log without its wall-time columns, for byte comparisons
+/// between runs (same seeds -> same text).
+std::string attempts_fingerprint(const std::vector<RunRecord>& runs);
+
+}  // namespace binpick::trial

@@ -1,0 +1,7 @@
+# binpick::trial — one pick attempt over small interfaces (depth source, arm,
+# gripper, referee), run records, metrics and reports. No simulator here: the
+# simulated cell (binpick::sim) and the real-cell driver implement the
+# interfaces.
+add_library(binpick_trial record.cpp report.cpp progress.cpp attempt.cpp)
+add_library(binpick::trial ALIAS binpick_trial)
+target_link_libraries(binpick_trial PUBLIC binpick::core nlohmann_json::nlohmann_json PRIVATE binpick_warnings)
