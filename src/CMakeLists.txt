@@ -33,14 +33,20 @@ target_link_libraries(binpick_synthetic PUBLIC binpick::core PRIVATE binpick_war
 add_subdirectory(robot)
 add_subdirectory(objects)
 
+# binpick::trial — the pick attempt and the clear-the-bin run over small
+# interfaces, records, metrics, reports.
+find_package(nlohmann_json 3 REQUIRED)
+add_subdirectory(trial)
+
 # binpick::sim — the MuJoCo cell and its off-screen renderer (OSMesa).
 find_package(mujoco 2.2 REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)  # libOSMesa itself is opened at run time
-add_library(binpick_sim sim/cell.cpp sim/renderer_osmesa.cpp sim/arm.cpp sim/scene_builder.cpp sim/settle.cpp)
+add_library(binpick_sim sim/cell.cpp sim/renderer_osmesa.cpp sim/arm.cpp sim/scene_builder.cpp sim/settle.cpp
+  sim/trial_cell.cpp sim/scene_generation.cpp)
 add_library(binpick::sim ALIAS binpick_sim)
-target_include_directories(binpick_sim PRIVATE ${OSMESA_INCLUDE_DIR})
+target_include_directories(binpick_sim PRIVATE ${OSMESA_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(binpick_sim PRIVATE BINPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(binpick_sim PUBLIC binpick::core binpick::robot binpick::objects mujoco::mujoco
+target_link_libraries(binpick_sim PUBLIC binpick::core binpick::robot binpick::objects binpick::trial binpick::synthetic mujoco::mujoco
                       PRIVATE ${CMAKE_DL_LIBS} opencv_imgproc binpick_warnings)
 
 # binpick::io — the edges: depth, camera and config files, results.

@@ -19,6 +19,8 @@
          Camera x = world -y, camera up = world +x: the robot is at the bottom
          of the image. -->
     <camera name="kinect" pos="0.45 0 1.3" xyaxes="0 -1 0 1 0 0" fovy="49.134342641"/>
+    <!-- A view from the side for pictures and videos (not a sensor). -->
+    <camera name="overview" pos="1.25 -0.85 0.75" xyaxes="0.73 0.68 0 -0.28 0.3 0.91" fovy="45"/>
     <!-- Drop box for picked objects: reachable, outside the task-space. -->
     <body name="drop_box" pos="0.15 0.45 -0.2">
       <geom name="drop_floor" type="box" pos="0 0 -0.005" size="0.12 0.1 0.005" material="drop_box"/>

@@ -80,6 +80,10 @@ void SimArm::set_joints(const robot::Joints& q) {
   mj_forward(m_, d_);
 }
 
+void SimArm::set_target(const robot::Joints& q) {
+  for (int i = 0; i < robot::kNumJoints; ++i) d_->ctrl[actuator_[i]] = q[i];
+}
+
 Eigen::Isometry3d SimArm::tcp() const { return site_pose(m_, d_, tcp_site_); }
 
 std::optional<robot::Joints> SimArm::solve(const Eigen::Isometry3d& X_world_tcp) const {

@@ -48,6 +48,10 @@ class SimArm {
   /// Moves to q along a minimum-jerk path timed by `limits`, stepping the
   /// physics; `each_step` runs after every step.
   void move_to(const robot::Joints& q, const ArmLimits& limits, const std::function<void()>& each_step = {});
+  /// Aims the servos at q (no stepping): for motions driven step by step.
+  void set_target(const robot::Joints& q);
+  /// Aims the servos where the joints are now (stops a motion).
+  void hold() { set_target(joints()); }
   /// Steps the physics for `seconds` with the servos held.
   void wait(double seconds, const std::function<void()>& each_step = {});
   /// Commands the gripper: opening between the pads [m] (clamped to

@@ -1,0 +1,149 @@
+// The simulated cell behind the trial interfaces: a generated scene (the arm,
+// the bin or the table, objects from a catalogue), its Kinect V1 and the
+// physics as referee. One TrialCell per thread: it owns its model, state and
+// renderer.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "binpick/objects/catalog.hpp"
+#include "binpick/sim/arm.hpp"
+#include "binpick/sim/cell.hpp"
+#include "binpick/sim/kinect_noise.hpp"
+#include "binpick/sim/renderer.hpp"
+#include "binpick/sim/scene_builder.hpp"
+#include "binpick/trial/attempt.hpp"
+
+namespace binpick::sim {
+
+struct TrialCellConfig {
+  ArmLimits limits{3.14, 6.0};        ///< joint moves
+  double linear_speed_m_s = 0.3;      ///< straight TCP moves (descent, lift), (0, 2]
+  double gripper_timeout_s = 1.5;     ///< longest wait for the fingers to stop, (0, 10]
+  double holding_min_opening_m = 0.002;  ///< closed wider than this = "holding", [0, 0.085]
+  synth::KinectNoiseConfig noise;     ///< the depth camera's noise (Kinect V1 by default)
+  std::uint64_t noise_seed = 0;       ///< frame k uses derive(noise_seed, k)
+  void validate() const;
+};
+
+/// Thrown when a scene cannot be set up (objects that do not stay in the
+/// task-space, start inside each other, or a contact buffer too small).
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class TrialCell final : public trial::DepthSource,
+                        public trial::Arm,
+                        public trial::Gripper,
+                        public trial::Referee {
+ public:
+  /// Builds `spec` (with the arm) and puts the arm at home, gripper open.
+  TrialCell(const SceneSpec& spec, const objects::Catalog& catalog, const TrialCellConfig& config);
+  ~TrialCell() override;
+
+  mjModel* model() { return model_.get(); }
+  mjData* data() { return data_.get(); }
+  const SceneSpec& spec() const { return spec_; }
+  SimArm& sim_arm() { return *arm_; }
+  /// The interfaces, for run_attempt / run_clear.
+  trial::Cell cell();
+  const trial::Workspace& workspace() const { return workspace_; }
+  /// The object bodies, in spec order.
+  const std::vector<int>& object_bodies() const { return object_bodies_; }
+  /// Speed of the fastest object point [m/s] (COM speed + spin x radius).
+  double max_object_speed() const;
+  /// Steps until every object is at rest for 0.1 s (max_object_speed below
+  /// `speed_m_s`) or `timeout_s` passed; returns whether it came to rest.
+  bool settle(double speed_m_s, double timeout_s);
+  /// Pairs of objects penetrating deeper than `depth_m`, as text ("" if none).
+  std::string penetrations(double depth_m) const;
+  /// An RGB frame of a camera of the cell: "kinect" or "overview" (for
+  /// pictures and videos).
+  cv::Mat3b render_rgb(const std::string& camera = "kinect");
+
+  // trial::DepthSource
+  trial::DepthFrame capture() override;
+  // trial::Arm
+  bool reachable(const Eigen::Isometry3d& X_world_tcp) const override;
+  trial::MotionStatus move_to(const Eigen::Isometry3d& X_world_tcp) override;
+  trial::MotionStatus move_linear(const Eigen::Isometry3d& X_world_tcp, double force_limit_n,
+                                  trial::ContactReport* contact) override;
+  trial::MotionStatus move_home() override;
+  Eigen::Isometry3d tcp() const override;
+  // trial::Gripper
+  void open(double opening_m) override;
+  void close(double force_n) override;
+  double opening() const override;
+  bool holding() const override;
+  double max_opening() const override { return 0.085; }
+  // trial::Referee
+  std::vector<trial::ObjectView> objects() const override;
+  void wait(double seconds) override;
+  std::string failure() override;
+  double time_s() const override;
+
+ private:
+  enum class Part : unsigned char { kEnvironment, kArm, kGripper, kLeftFinger, kRightFinger, kObject };
+  void step();
+  void wait_gripper(double target_opening_m);
+  bool in_task_space(const Eigen::Vector3d& p) const;
+
+  SceneSpec spec_;
+  TrialCellConfig config_;
+  ModelPtr model_;
+  DataPtr data_;
+  std::unique_ptr<SimArm> arm_;
+  std::unique_ptr<Renderer> renderer_;
+  int camera_ = -1;
+  CameraModel camera_model_;
+  RegionOfInterest roi_;
+  trial::Workspace workspace_;
+  Eigen::Isometry3d home_ = Eigen::Isometry3d::Identity();
+  robot::Joints home_joints_;
+  std::vector<int> object_bodies_;
+  std::vector<double> object_radius_;  ///< bounding radius about the COM [m]
+  std::vector<Part> geom_part_;
+  std::vector<int> geom_object_;       ///< index into object_bodies_, -1 otherwise
+  Eigen::Vector3d drop_lo_, drop_hi_;  ///< the drop zone, world, axis-aligned
+  double grip_force_n_ = 60.0;
+  std::uint64_t frames_ = 0;
+  int warnings_seen_[mjNWARNING] = {};
+};
+
+/// How objects are put in the task-space.
+enum class Arrangement { kClutter, kSeparated };
+const char* to_string(Arrangement a);
+
+struct SceneGenConfig {
+  std::string environment = "bin";   ///< "bin" or "table"
+  Arrangement arrangement = Arrangement::kClutter;
+  int objects = 10;                  ///< [1, 60]
+  std::vector<std::string> pool;     ///< catalogue names to draw from; empty: the whole catalogue
+  double rest_speed_m_s = 0.005;     ///< at rest below this
+  double settle_timeout_s = 4.0;
+  int max_redrops = 3;               ///< rounds of dropping again the objects that left the task-space
+  int max_tries = 5;                 ///< scenes tried (seeds derived from the seed) before giving up, [1, 100]
+  /// Draw only objects whose middle dimension is at most this [m] (they fit
+  /// the gripper in their resting pose); 0: no limit.
+  double max_middle_dimension_m = 0.0;
+  void validate() const;
+};
+
+/// Draws the objects (without repeats while the pool lasts) and their poses
+/// from `seed`, builds the cell and settles it: clutter drops them in random
+/// poses above the task-space; separated stands them apart in their natural
+/// pose with a random yaw (now and then touching). Objects that leave the
+/// task-space are dropped again; the scene is then checked (all in the
+/// task-space, none inside another, contact buffer large enough). Throws
+/// SceneError when a scene cannot be made from this seed. A scene that fails
+/// its checks is drawn again from a seed derived from `seed` (up to
+/// max_tries); `retries` (optional) says why each earlier try failed.
+std::unique_ptr<TrialCell> generate_scene(const SceneGenConfig& config, const objects::Catalog& catalog,
+                                          std::uint64_t seed, const TrialCellConfig& cell_config,
+                                          std::string* retries = nullptr);
+
+}  // namespace binpick::sim

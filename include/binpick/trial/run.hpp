@@ -1,0 +1,47 @@
+// One clear-the-bin run: attempts until the task-space is empty, or a cap.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "binpick/trial/attempt.hpp"
+#include "binpick/trial/record.hpp"
+
+namespace binpick::trial {
+
+/// How K (the k-means cluster count) is chosen for each attempt. The paper:
+/// "K is taken as 6 to 12 without any consideration of how many objects are
+/// there" in clutter, and "K is equal to the number of objects present" when
+/// separated. binpick draws K uniformly from [k_min, k_max] with the attempt's
+/// seed in clutter, and uses the objects still in the task-space when
+/// `per_object` is set.
+struct KPolicy {
+  int k_min = 6;
+  int k_max = 12;
+  bool per_object = false;
+  void validate() const;
+  int choose(std::uint64_t attempt_seed, int objects_present) const;
+};
+
+struct RunConfig {
+  PlanConfig plan;
+  KPolicy k;
+  AttemptConfig attempt;
+  RunLimits limits;
+  std::uint64_t seed = 0;  ///< attempt n plans with derive(seed, n)
+  void validate() const;
+};
+
+/// The planner seed of attempt `n` (1-based) of a run seeded `seed`.
+std::uint64_t attempt_seed(std::uint64_t seed, int n);
+
+/// Runs attempts on `cell` until the referee sees no object in the
+/// task-space, max attempts, max consecutive failures, or a simulation
+/// error. `on_attempt` sees each record as it is made; `on_plan` is passed to
+/// the first attempt only (stage pictures).
+RunRecord run_clear(Cell& cell, const RunConfig& config,
+                    const std::function<void(const AttemptRecord&)>& on_attempt = {},
+                    const std::function<void(const DepthFrame&, const PlanResult&)>& on_first_plan = {});
+
+}  // namespace binpick::trial

@@ -1,0 +1,279 @@
+// Scenes from a seed: which objects, where, and settled.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "binpick/objects/mesh.hpp"
+#include "binpick/sim/trial_cell.hpp"
+#include "core/rng.hpp"
+#include "core/validate.hpp"
+
+namespace binpick::sim {
+namespace {
+
+struct Footprint {
+  double radius = 0.0;     ///< bounding sphere about the COM [m]
+  double radius_xy = 0.0;  ///< in the natural pose, about the vertical through the COM [m]
+  double lowest_z = 0.0;   ///< lowest point below the COM in the natural pose [m] (negative)
+};
+
+Footprint footprint(const objects::Catalog& catalog, const objects::CatalogEntry& e) {
+  Footprint f;
+  for (const auto& file : e.collision_files) {
+    const objects::Mesh mesh = objects::read_obj((std::filesystem::path(catalog.folder) / file).string());
+    for (const auto& v : mesh.vertices) {
+      f.radius = std::max(f.radius, v.norm());
+      f.radius_xy = std::max(f.radius_xy, v.head<2>().norm());
+      f.lowest_z = std::min(f.lowest_z, v.z());
+    }
+  }
+  return f;
+}
+
+// A uniformly random rotation (Shoemake's method).
+Eigen::Quaterniond random_rotation(detail::Rng& rng) {
+  const double u1 = rng.uniform(), u2 = 2 * M_PI * rng.uniform(), u3 = 2 * M_PI * rng.uniform();
+  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+  return Eigen::Quaterniond(b * std::cos(u3), a * std::sin(u2), a * std::cos(u2), b * std::sin(u3));
+}
+
+Eigen::Quaterniond yaw(double angle) { return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())); }
+
+// The task-space of an environment, as its scene file has it (centre (0.45,
+// 0), the bin's inner floor 0.35 x 0.5 m, the table's area 0.4 x 0.6 m).
+Eigen::Vector2d half_extent(const std::string& environment) {
+  return environment == "bin" ? Eigen::Vector2d(0.175, 0.25) : Eigen::Vector2d(0.2, 0.3);
+}
+const Eigen::Vector2d kCentre(0.45, 0.0);
+
+struct Placed {
+  Eigen::Vector3d p;
+  double r;
+};
+
+// Where objects wait for their turn to be dropped: far from the cell and
+// from each other, held still.
+Eigen::Vector3d parking(std::size_t i) { return Eigen::Vector3d(4.0 + 0.8 * static_cast<double>(i), 4.0, 1.0); }
+
+// Separated: natural pose, random yaw, apart by most of their footprints (so
+// that now and then two touch), as in the paper's "placed separately in random
+// pose, even sometimes in overlapping situations".
+void place_separated(std::vector<ObjectPlacement>& objs, const std::vector<Footprint>& fp, const Eigen::Vector2d& half,
+                     detail::Rng& rng) {
+  // Circumscribed circles apart (so nothing starts inside anything), and
+  // closer in 5% steps when they do not all fit.
+  double spacing = 1.0;
+  for (int round = 0; round < 8; ++round, spacing *= 0.95) {
+    std::vector<Eigen::Vector2d> xy;
+    bool ok = true;
+    for (std::size_t i = 0; i < objs.size() && ok; ++i) {
+      const double r = fp[i].radius_xy;
+      const Eigen::Vector2d inset = (half - Eigen::Vector2d::Constant(r + 0.005)).cwiseMax(0.1 * half);
+      bool found = false;
+      for (int tries = 0; tries < 300 && !found; ++tries) {
+        const Eigen::Vector2d c(kCentre.x() + rng.uniform(-inset.x(), inset.x()),
+                                kCentre.y() + rng.uniform(-inset.y(), inset.y()));
+        found = true;
+        for (std::size_t j = 0; j < xy.size() && found; ++j)
+          found = (xy[j] - c).norm() >= spacing * (fp[j].radius_xy + r);
+        if (found) xy.push_back(c);
+      }
+      ok = found;
+    }
+    if (!ok) continue;
+    for (std::size_t i = 0; i < objs.size(); ++i) {
+      objs[i].position_m = Eigen::Vector3d(xy[i].x(), xy[i].y(), -fp[i].lowest_z + 0.003);
+      objs[i].orientation = yaw(rng.uniform(0, 2 * M_PI));
+    }
+    return;
+  }
+  throw SceneError("cannot stand " + std::to_string(objs.size()) + " objects apart in the task-space");
+}
+
+void set_free_pose(mjModel* m, mjData* d, int body, const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+  const int adr = m->jnt_qposadr[m->body_jntadr[body]];
+  const int dof = m->jnt_dofadr[m->body_jntadr[body]];
+  for (int k = 0; k < 3; ++k) d->qpos[adr + k] = p[k];
+  d->qpos[adr + 3] = q.w();
+  d->qpos[adr + 4] = q.x();
+  d->qpos[adr + 5] = q.y();
+  d->qpos[adr + 6] = q.z();
+  for (int k = 0; k < 6; ++k) d->qvel[dof + k] = 0.0;
+}
+
+// Clutter: objects dropped in layers onto the pile, each layer a few
+// objects at random xy that do not overlap (bounding spheres) and random
+// orientations, from just above the pile so that nothing falls fast enough to
+// pass through a thin object; the ones waiting are held at their parking
+// places.
+void drop_clutter(TrialCell& cell, const std::vector<Footprint>& fp, const Eigen::Vector2d& half,
+                  const SceneGenConfig& config, detail::Rng& rng) {
+  mjModel* m = cell.model();
+  mjData* d = cell.data();
+  const std::vector<int>& bodies = cell.object_bodies();
+  std::vector<std::size_t> waiting(bodies.size());
+  for (std::size_t i = 0; i < waiting.size(); ++i) waiting[i] = i;
+  std::vector<char> dropped(bodies.size(), 0);
+  while (!waiting.empty()) {
+    double top = 0.0;  // the pile's top, from the dropped objects' bounding spheres
+    for (std::size_t i = 0; i < bodies.size(); ++i)
+      if (dropped[i]) top = std::max(top, d->xipos[3 * bodies[i] + 2] + 0.5 * fp[i].radius);
+    std::vector<std::pair<Eigen::Vector2d, double>> layer;
+    std::vector<std::size_t> next;
+    for (std::size_t i : waiting) {
+      const double r = fp[i].radius;
+      const Eigen::Vector2d inset = (half - Eigen::Vector2d::Constant(r)).cwiseMax(0.3 * half);
+      bool placed = false;
+      for (int tries = 0; tries < 20 && !placed; ++tries) {
+        const Eigen::Vector2d c(kCentre.x() + rng.uniform(-inset.x(), inset.x()),
+                                kCentre.y() + rng.uniform(-inset.y(), inset.y()));
+        placed = true;
+        for (const auto& [q, rq] : layer) placed = placed && (q - c).norm() > r + rq + 0.005;
+        if (placed) {
+          layer.push_back({c, r});
+          set_free_pose(m, d, bodies[i], Eigen::Vector3d(c.x(), c.y(), top + r + 0.01), random_rotation(rng));
+          dropped[i] = 1;
+        }
+      }
+      if (!placed) next.push_back(i);
+    }
+    waiting = next;
+    // Let the layer fall and settle, holding the others where they wait.
+    const double dt = m->opt.timestep;
+    int calm = 0;
+    for (double t = 0; t < config.settle_timeout_s && calm < 50; t += dt) {
+      cell.sim_arm().step();
+      for (std::size_t i : waiting) set_free_pose(m, d, bodies[i], parking(i), Eigen::Quaterniond::Identity());
+      calm = (t > 0.2 && cell.max_object_speed() < 4 * config.rest_speed_m_s) ? calm + 1 : 0;
+    }
+  }
+}
+
+}  // namespace
+
+const char* to_string(Arrangement a) { return a == Arrangement::kClutter ? "clutter" : "separated"; }
+
+void SceneGenConfig::validate() const {
+  if (environment != "bin" && environment != "table")
+    throw std::invalid_argument("scene.environment must be 'bin' or 'table', got '" + environment + "'");
+  detail::check_int_range("scene.objects", objects, 1, 60);
+  detail::check_range("scene.rest_speed_m_s", rest_speed_m_s, 0.0, 1.0, true);
+  detail::check_range("scene.settle_timeout_s", settle_timeout_s, 0.0, 60.0, true);
+  detail::check_int_range("scene.max_redrops", max_redrops, 0, 20);
+  detail::check_int_range("scene.max_tries", max_tries, 1, 100);
+  detail::check_range("scene.max_middle_dimension_m", max_middle_dimension_m, 0.0, 10.0);
+}
+
+namespace {
+std::unique_ptr<TrialCell> generate_once(const SceneGenConfig& config, const objects::Catalog& catalog,
+                                         std::uint64_t seed, const TrialCellConfig& cell_config) {
+  std::vector<const objects::CatalogEntry*> pool;
+  if (config.pool.empty()) {
+    for (const auto& e : catalog.objects) pool.push_back(&e);
+  } else {
+    for (const auto& name : config.pool) {
+      const objects::CatalogEntry* e = catalog.find(name);
+      if (!e) throw std::invalid_argument("scene.pool: the catalogue " + catalog.folder + " has no object '" + name + "'");
+      pool.push_back(e);
+    }
+  }
+  if (config.max_middle_dimension_m > 0) {
+    std::vector<const objects::CatalogEntry*> fit;
+    for (const auto* e : pool) {
+      Eigen::Vector3d d = e->dimensions_m;
+      std::sort(d.data(), d.data() + 3);
+      if (d[1] <= config.max_middle_dimension_m) fit.push_back(e);
+    }
+    pool = fit;
+  }
+  if (pool.empty()) throw std::invalid_argument("scene.pool: no objects to draw from");
+  detail::Rng rng(detail::derive_seed(seed, 0x5ce));
+  // Without repeats while the pool lasts (a seeded Fisher-Yates shuffle).
+  std::vector<const objects::CatalogEntry*> order = pool;
+  for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+
+  SceneSpec spec;
+  spec.environment = config.environment;
+  std::vector<Footprint> fp;
+  for (int i = 0; i < config.objects; ++i) {
+    const objects::CatalogEntry* e = order[static_cast<std::size_t>(i) % order.size()];
+    char body[96];
+    std::snprintf(body, sizeof body, "%s_%02d", e->name.c_str(), i);
+    spec.objects.push_back({e->name, body, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity()});
+    fp.push_back(footprint(catalog, *e));
+  }
+  const Eigen::Vector2d half = half_extent(config.environment);
+  if (config.arrangement == Arrangement::kClutter) {
+    for (std::size_t i = 0; i < spec.objects.size(); ++i) spec.objects[i].position_m = parking(i);
+  } else {
+    place_separated(spec.objects, fp, half, rng);
+  }
+
+  TrialCellConfig cc = cell_config;
+  cc.noise_seed = detail::derive_seed(seed, 0xca3);
+  auto cell = std::make_unique<TrialCell>(spec, catalog, cc);
+  mjModel* m = cell->model();
+  mjData* d = cell->data();
+
+  if (config.arrangement == Arrangement::kClutter) drop_clutter(*cell, fp, half, config, rng);
+
+  // Settle; drop again what left the task-space.
+  for (int round = 0;; ++round) {
+    cell->settle(config.rest_speed_m_s, config.settle_timeout_s);
+    std::vector<std::size_t> out;
+    const auto views = cell->objects();
+    for (std::size_t i = 0; i < views.size(); ++i)
+      if (!views[i].in_task_space) out.push_back(i);
+    if (out.empty()) break;
+    if (round >= config.max_redrops) {
+      throw SceneError(std::to_string(out.size()) + " object(s) still outside the task-space after " +
+                       std::to_string(config.max_redrops) + " drops, e.g. " + views[out.front()].name);
+    }
+    double top = 0.0;
+    for (int b : cell->object_bodies()) top = std::max(top, d->xipos[3 * b + 2]);
+    for (std::size_t i : out) {
+      const double r = fp[i].radius;
+      const Eigen::Vector3d p(kCentre.x() + rng.uniform(-0.3, 0.3) * half.x(),
+                              kCentre.y() + rng.uniform(-0.3, 0.3) * half.y(), top + r + 0.05);
+      top = p.z() + r;
+      set_free_pose(m, d, cell->object_bodies()[i], p,
+                    config.arrangement == Arrangement::kClutter ? random_rotation(rng) : yaw(rng.uniform(0, 2 * M_PI)));
+    }
+    mj_forward(m, d);
+  }
+
+  // Checks before a run.
+  mj_forward(m, d);
+  if (const std::string inside = cell->penetrations(0.005); !inside.empty())
+    throw SceneError("objects start inside each other: " + inside);
+  if (d->ncon > m->nconmax / 2)
+    throw SceneError("the contact buffer is too small for the pile: " + std::to_string(d->ncon) + " contacts of " +
+                     std::to_string(m->nconmax));
+  if (const std::string f = cell->failure(); !f.empty()) throw SceneError("while settling: " + f);
+  return cell;
+}
+
+}  // namespace
+}  // namespace binpick::sim
+
+namespace binpick::sim {
+
+std::unique_ptr<TrialCell> generate_scene(const SceneGenConfig& config, const objects::Catalog& catalog,
+                                          std::uint64_t seed, const TrialCellConfig& cell_config,
+                                          std::string* retries) {
+  config.validate();
+  std::string failures;
+  for (int k = 0; k < config.max_tries; ++k) {
+    try {
+      auto cell = generate_once(config, catalog, k == 0 ? seed : detail::derive_seed(seed, 0x7e7 + k), cell_config);
+      if (retries) *retries = failures;
+      return cell;
+    } catch (const SceneError& e) {
+      failures += (failures.empty() ? "" : "; ") + std::string("try ") + std::to_string(k + 1) + ": " + e.what();
+    }
+  }
+  throw SceneError("no scene after " + std::to_string(config.max_tries) + " tries: " + failures);
+}
+
+}  // namespace binpick::sim

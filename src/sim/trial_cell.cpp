@@ -1,0 +1,366 @@
+#include "binpick/sim/trial_cell.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "binpick/objects/mesh.hpp"
+#include "core/rng.hpp"
+#include "core/validate.hpp"
+
+namespace binpick::sim {
+namespace {
+
+constexpr int kWidth = 640;
+constexpr int kHeight = 480;
+constexpr double kHomeHeight_m = 0.25;  // TCP above the drop zone's centre
+
+// MuJoCo's warnings are read from mjData's counters; printing them from the
+// global handler would only interleave threads' output.
+void quiet_warning(const char*) {}
+
+int find(const mjModel* m, mjtObj type, const char* name) { return mj_name2id(m, type, name); }
+
+bool descends_from(const mjModel* m, int body, int ancestor) {
+  for (int b = body; b > 0; b = m->body_parentid[b])
+    if (b == ancestor) return true;
+  return ancestor == 0;
+}
+
+double minimum_jerk(double s) { return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s); }
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(digits);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+void TrialCellConfig::validate() const {
+  detail::check_range("cell.linear_speed_m_s", linear_speed_m_s, 0.0, 2.0, true);
+  detail::check_range("cell.gripper_timeout_s", gripper_timeout_s, 0.0, 10.0, true);
+  detail::check_range("cell.holding_min_opening_m", holding_min_opening_m, 0.0, 0.085);
+  detail::check_range("cell.limits.max_velocity_rad_s", limits.max_velocity_rad_s, 0.0, 3.15, true);
+  detail::check_range("cell.limits.max_acceleration_rad_s2", limits.max_acceleration_rad_s2, 0.0, 40.0, true);
+}
+
+TrialCell::TrialCell(const SceneSpec& spec, const objects::Catalog& catalog, const TrialCellConfig& config)
+    : spec_(spec), config_(config), model_(nullptr, mj_deleteModel), data_(nullptr, mj_deleteData) {
+  config_.validate();
+  if (!spec_.arm) throw std::invalid_argument("a trial cell needs the arm (SceneSpec::arm)");
+  mju_user_warning = quiet_warning;
+  model_ = load_scene(spec_, catalog);
+  data_ = make_data(model_.get());
+  mjModel* m = model_.get();
+  arm_ = std::make_unique<SimArm>(m, data_.get(),
+                                  robot::ArmModel::from_urdf_file(data_dir() + "/models/ur5/ur5.urdf"));
+  renderer_ = make_renderer(RenderBackend::kOsmesa, kWidth, kHeight);
+  camera_ = camera_id(m, "kinect");
+
+  // Which part of the cell each geom belongs to.
+  const int gripper = find(m, mjOBJ_BODY, "gripper");
+  const int left = find(m, mjOBJ_BODY, "finger_left");
+  const int right = find(m, mjOBJ_BODY, "finger_right");
+  const int base = find(m, mjOBJ_BODY, arm_->arm().base_link().c_str());
+  if (gripper < 0 || left < 0 || right < 0 || base < 0) throw ModelError("the scene has no gripper or arm bodies");
+  for (const auto& o : spec_.objects) {
+    const int b = find(m, mjOBJ_BODY, o.body_name.c_str());
+    if (b < 0) throw ModelError("the scene has no object body '" + o.body_name + "'");
+    object_bodies_.push_back(b);
+    object_radius_.push_back(0.0);
+  }
+  geom_part_.assign(static_cast<std::size_t>(m->ngeom), Part::kEnvironment);
+  geom_object_.assign(static_cast<std::size_t>(m->ngeom), -1);
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int b = m->geom_bodyid[g];
+    Part part = Part::kEnvironment;
+    if (descends_from(m, b, left)) part = Part::kLeftFinger;
+    else if (descends_from(m, b, right)) part = Part::kRightFinger;
+    else if (descends_from(m, b, gripper)) part = Part::kGripper;
+    else if (descends_from(m, b, base)) part = Part::kArm;
+    for (std::size_t i = 0; i < object_bodies_.size(); ++i) {
+      if (b == object_bodies_[i]) {
+        part = Part::kObject;
+        geom_object_[static_cast<std::size_t>(g)] = static_cast<int>(i);
+        // Bounding radius about the body's COM from the geom's bounding sphere.
+        const Eigen::Vector3d gp(m->geom_pos[3 * g], m->geom_pos[3 * g + 1], m->geom_pos[3 * g + 2]);
+        const Eigen::Vector3d ip(m->body_ipos[3 * b], m->body_ipos[3 * b + 1], m->body_ipos[3 * b + 2]);
+        object_radius_[i] = std::max(object_radius_[i], (gp - ip).norm() + m->geom_rbound[g]);
+      }
+    }
+    geom_part_[static_cast<std::size_t>(g)] = part;
+  }
+
+  // The workspace: the task-space site, the bin's walls when there are some.
+  const int task = find(m, mjOBJ_SITE, "task_space");
+  if (task < 0) throw ModelError("the scene has no site 'task_space'");
+  mj_kinematics(m, data_.get());
+  workspace_.task_centre_m = Eigen::Vector3d(data_->site_xpos[3 * task], data_->site_xpos[3 * task + 1],
+                                             data_->site_xpos[3 * task + 2]);
+  workspace_.task_half_extent_m = Eigen::Vector2d(m->site_size[3 * task], m->site_size[3 * task + 1]);
+  workspace_.floor_z_m = workspace_.task_centre_m.z();
+  const int wall = find(m, mjOBJ_GEOM, "bin_wall_near");
+  workspace_.walls = wall >= 0;
+  if (workspace_.walls) workspace_.wall_height_m = data_->geom_xpos[3 * wall + 2] + m->geom_size[3 * wall + 2] - workspace_.floor_z_m;
+
+  const int drop = find(m, mjOBJ_SITE, "drop_zone");
+  if (drop < 0) throw ModelError("the scene has no site 'drop_zone'");
+  for (int k = 0; k < 3; ++k) {
+    drop_lo_[k] = data_->site_xpos[3 * drop + k] - m->site_size[3 * drop + k] - 0.01;
+    drop_hi_[k] = data_->site_xpos[3 * drop + k] + m->site_size[3 * drop + k] + 0.01;
+  }
+
+  // Home: over the drop box, the tool pointing down as at the ready pose,
+  // out of the camera's view of the task-space.
+  arm_->set_joints(ready_joints());
+  home_ = arm_->tcp();
+  home_.translation() = 0.5 * (drop_lo_ + drop_hi_);
+  home_.translation().z() = drop_hi_.z() + kHomeHeight_m;
+  const auto q = arm_->solve(home_);
+  if (!q) throw ModelError("the arm cannot reach its home over the drop box");
+  home_joints_ = *q;
+  arm_->set_joints(home_joints_);
+  arm_->command_gripper(max_opening(), grip_force_n_);
+  const int lf = m->jnt_qposadr[find(m, mjOBJ_JOINT, "finger_left")];
+  const int rf = m->jnt_qposadr[find(m, mjOBJ_JOINT, "finger_right")];
+  data_->qpos[lf] = data_->qpos[rf] = 0.0;  // open
+  mj_forward(m, data_.get());
+  camera_model_ = camera_model(m, data_.get(), camera_, kWidth, kHeight);
+  roi_ = task_space_roi(m, data_.get(), camera_model_);
+}
+
+TrialCell::~TrialCell() = default;
+
+trial::Cell TrialCell::cell() {
+  trial::Cell c;
+  c.depth = this;
+  c.arm = this;
+  c.gripper = this;
+  c.referee = this;
+  c.workspace = workspace_;
+  return c;
+}
+
+void TrialCell::step() { arm_->step(); }
+
+double TrialCell::max_object_speed() const {
+  double fastest = 0.0;
+  for (std::size_t i = 0; i < object_bodies_.size(); ++i) {
+    const int dof = model_->jnt_dofadr[model_->body_jntadr[object_bodies_[i]]];
+    const Eigen::Map<const Eigen::Vector3d> v(data_->qvel + dof), w(data_->qvel + dof + 3);
+    fastest = std::max(fastest, v.norm() + w.norm() * object_radius_[i]);
+  }
+  return fastest;
+}
+
+bool TrialCell::settle(double speed_m_s, double timeout_s) {
+  const double dt = model_->opt.timestep;
+  const int need = static_cast<int>(std::ceil(0.1 / dt));
+  int calm = 0;
+  for (double t = 0; t < timeout_s; t += dt) {
+    step();
+    calm = max_object_speed() < speed_m_s ? calm + 1 : 0;
+    if (calm >= need) return true;
+  }
+  return false;
+}
+
+std::string TrialCell::penetrations(double depth_m) const {
+  std::string out;
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    const int a = geom_object_[static_cast<std::size_t>(c.geom1)];
+    const int b = geom_object_[static_cast<std::size_t>(c.geom2)];
+    if (a >= 0 && b >= 0 && a != b && c.dist < -depth_m) {
+      out += (out.empty() ? "" : "; ") + spec_.objects[static_cast<std::size_t>(a)].body_name + " is " +
+             fixed(-1000 * c.dist, 1) + " mm inside " + spec_.objects[static_cast<std::size_t>(b)].body_name;
+    }
+  }
+  return out;
+}
+
+cv::Mat3b TrialCell::render_rgb(const std::string& camera) {
+  mj_forward(model_.get(), data_.get());
+  return renderer_->render(model_.get(), data_.get(), camera_id(model_.get(), camera), {false, true, false}).rgb;
+}
+
+trial::DepthFrame TrialCell::capture() {
+  mj_forward(model_.get(), data_.get());
+  const Frame frame = renderer_->render(model_.get(), data_.get(), camera_, {true, false, false});
+  trial::DepthFrame out;
+  out.depth = synth::apply_depth_noise(config_.noise, frame.depth, camera_model_.intrinsics,
+                                       detail::derive_seed(config_.noise_seed, frames_++));
+  out.camera = camera_model_;
+  out.roi = roi_;
+  return out;
+}
+
+bool TrialCell::reachable(const Eigen::Isometry3d& X_world_tcp) const { return arm_->solve(X_world_tcp).has_value(); }
+
+trial::MotionStatus TrialCell::move_to(const Eigen::Isometry3d& X_world_tcp) {
+  const auto q = arm_->solve(X_world_tcp);
+  if (!q) return trial::MotionStatus::kUnreachable;
+  arm_->move_to(*q, config_.limits);
+  return trial::MotionStatus::kDone;
+}
+
+trial::MotionStatus TrialCell::move_home() {
+  arm_->move_to(home_joints_, config_.limits);
+  return trial::MotionStatus::kDone;
+}
+
+trial::MotionStatus TrialCell::move_linear(const Eigen::Isometry3d& X_world_tcp, double force_limit_n,
+                                           trial::ContactReport* contact) {
+  const Eigen::Isometry3d start = arm_->tcp();
+  const Eigen::Quaterniond q0(start.linear()), q1(X_world_tcp.linear());
+  const Eigen::Vector3d p0 = start.translation(), p1 = X_world_tcp.translation();
+  const double distance = (p1 - p0).norm();
+  const double duration = std::max(1.875 * distance / config_.linear_speed_m_s, 0.1);
+  const double dt = model_->opt.timestep;
+  const int steps = static_cast<int>(std::ceil(duration / dt));
+  const bool guarded = std::isfinite(force_limit_n);
+  for (int k = 1; k <= steps; ++k) {
+    const double s = minimum_jerk(std::min(1.0, k * dt / duration));
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = q0.slerp(s, q1).toRotationMatrix();
+    X.translation() = p0 + s * (p1 - p0);
+    const auto q = arm_->solve(X);
+    if (!q) {
+      arm_->hold();
+      return trial::MotionStatus::kUnreachable;
+    }
+    arm_->set_target(*q);
+    step();
+    if (!guarded) continue;
+    // The contact force on the gripper and the arm, against the environment
+    // and against objects.
+    double env = 0.0, obj = 0.0;
+    std::string env_what, obj_what;
+    for (int i = 0; i < data_->ncon; ++i) {
+      const mjContact& c = data_->contact[i];
+      const Part a = geom_part_[static_cast<std::size_t>(c.geom1)];
+      const Part b = geom_part_[static_cast<std::size_t>(c.geom2)];
+      const bool robot_a = a != Part::kEnvironment && a != Part::kObject;
+      const bool robot_b = b != Part::kEnvironment && b != Part::kObject;
+      if (robot_a == robot_b) continue;
+      const int other = robot_a ? c.geom2 : c.geom1;
+      const int mine = robot_a ? c.geom1 : c.geom2;
+      mjtNum f[6];
+      mj_contactForce(model_.get(), data_.get(), i, f);
+      const std::string what = std::string(mj_id2name(model_.get(), mjOBJ_GEOM, mine) ? mj_id2name(model_.get(), mjOBJ_GEOM, mine) : "gripper") +
+                               " on " + mj_id2name(model_.get(), mjOBJ_BODY, model_->geom_bodyid[other]);
+      if (geom_part_[static_cast<std::size_t>(other)] == Part::kEnvironment) {
+        env += f[0];
+        env_what = what;
+      } else {
+        obj += f[0];
+        obj_what = what;
+      }
+    }
+    if (env > force_limit_n || obj > force_limit_n) {
+      arm_->hold();
+      if (contact) {
+        contact->with_environment = env > force_limit_n;
+        contact->force_n = contact->with_environment ? env : obj;
+        contact->what = contact->with_environment ? env_what : obj_what;
+      }
+      return trial::MotionStatus::kContact;
+    }
+  }
+  return trial::MotionStatus::kDone;
+}
+
+Eigen::Isometry3d TrialCell::tcp() const { return arm_->tcp(); }
+
+void TrialCell::wait_gripper(double target_opening_m) {
+  const double dt = model_->opt.timestep;
+  const int need = static_cast<int>(std::ceil(0.05 / dt));
+  int still = 0;
+  double last = opening();
+  for (double t = 0; t < config_.gripper_timeout_s; t += dt) {
+    step();
+    const double now = opening();
+    if (std::abs(now - target_opening_m) < 0.0005) return;
+    still = std::abs(now - last) < 1e-3 * dt ? still + 1 : 0;  // below 1 mm/s
+    last = now;
+    if (t > 0.1 && still >= need) return;
+  }
+}
+
+void TrialCell::open(double opening_m) {
+  const double target = std::clamp(opening_m, 0.0, max_opening());
+  arm_->command_gripper(target, grip_force_n_);
+  wait_gripper(target);
+}
+
+void TrialCell::close(double force_n) {
+  grip_force_n_ = force_n;
+  arm_->command_gripper(0.0, force_n);
+  wait_gripper(0.0);
+}
+
+double TrialCell::opening() const { return arm_->gripper_opening(); }
+
+bool TrialCell::holding() const { return opening() > config_.holding_min_opening_m; }
+
+bool TrialCell::in_task_space(const Eigen::Vector3d& p) const {
+  const Eigen::Vector2d d = (p.head<2>() - workspace_.task_centre_m.head<2>()).cwiseAbs();
+  const double top = workspace_.walls ? workspace_.wall_height_m + 0.05 : 0.25;
+  return d.x() <= workspace_.task_half_extent_m.x() + 0.01 && d.y() <= workspace_.task_half_extent_m.y() + 0.01 &&
+         p.z() >= workspace_.floor_z_m - 0.02 && p.z() <= workspace_.floor_z_m + top;
+}
+
+std::vector<trial::ObjectView> TrialCell::objects() const {
+  std::vector<trial::ObjectView> views(object_bodies_.size());
+  std::vector<unsigned char> left(object_bodies_.size(), 0), right(object_bodies_.size(), 0),
+      gripper(object_bodies_.size(), 0);
+  for (int i = 0; i < data_->ncon; ++i) {
+    const mjContact& c = data_->contact[i];
+    for (int side = 0; side < 2; ++side) {
+      const int o = geom_object_[static_cast<std::size_t>(side ? c.geom2 : c.geom1)];
+      const Part p = geom_part_[static_cast<std::size_t>(side ? c.geom1 : c.geom2)];
+      if (o < 0) continue;
+      if (p == Part::kLeftFinger) left[static_cast<std::size_t>(o)] = 1;
+      if (p == Part::kRightFinger) right[static_cast<std::size_t>(o)] = 1;
+      if (p == Part::kLeftFinger || p == Part::kRightFinger || p == Part::kGripper) gripper[static_cast<std::size_t>(o)] = 1;
+    }
+  }
+  const double rim = workspace_.floor_z_m + (workspace_.walls ? workspace_.wall_height_m : 0.0);
+  for (std::size_t i = 0; i < object_bodies_.size(); ++i) {
+    const int b = object_bodies_[i];
+    const Eigen::Vector3d p(data_->xipos[3 * b], data_->xipos[3 * b + 1], data_->xipos[3 * b + 2]);
+    trial::ObjectView& v = views[i];
+    v.name = spec_.objects[i].body_name;
+    v.finite = p.allFinite();
+    v.in_gripper = (left[i] && right[i]) || (gripper[i] && p.z() > rim + 0.03);
+    v.in_task_space = !v.in_gripper && in_task_space(p);
+    v.in_drop_box = (p.array() >= drop_lo_.array()).all() && (p.array() <= drop_hi_.array()).all();
+  }
+  return views;
+}
+
+void TrialCell::wait(double seconds) { arm_->wait(seconds); }
+
+double TrialCell::time_s() const { return data_->time; }
+
+std::string TrialCell::failure() {
+  std::string out;
+  for (int i = 0; i < mjNWARNING; ++i) {
+    if (data_->warning[i].number > warnings_seen_[i]) {
+      warnings_seen_[i] = data_->warning[i].number;
+      out += (out.empty() ? "" : "; ") + std::string("MuJoCo warning: ") + mju_warningText(i, data_->warning[i].lastinfo);
+    }
+  }
+  for (int i = 0; i < model_->nq; ++i) {
+    if (!std::isfinite(data_->qpos[i])) {
+      out += (out.empty() ? "" : "; ") + std::string("non-finite state (qpos ") + std::to_string(i) + ")";
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace binpick::sim

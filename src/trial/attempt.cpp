@@ -1,0 +1,276 @@
+#include "binpick/trial/attempt.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "core/validate.hpp"
+
+namespace binpick::trial {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+double yaw_of(const Eigen::Isometry3d& X) {
+  const Eigen::Vector3d x = X.linear().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+double wrap_pi(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+std::set<std::string> in_task_space(const std::vector<ObjectView>& views) {
+  std::set<std::string> names;
+  for (const auto& v : views)
+    if (v.in_task_space) names.insert(v.name);
+  return names;
+}
+
+std::string held_object(const std::vector<ObjectView>& views) {
+  for (const auto& v : views)
+    if (v.in_gripper) return v.name;
+  return {};
+}
+
+std::string format_m(const Eigen::Vector3d& p) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(3);
+  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ") m";
+  return s.str();
+}
+
+}  // namespace
+
+void AttemptConfig::validate() const {
+  using detail::check_range;
+  check_range("attempt.approach_height_m", approach_height_m, 0.02, 0.5);
+  check_range("attempt.lift_height_m", lift_height_m, 0.05, 1.0);
+  check_range("attempt.grip_force_n", grip_force_n, 20.0, 235.0);
+  check_range("attempt.opening_margin_m", opening_margin_m, 0.0, 0.1);
+  check_range("attempt.descent_force_limit_n", descent_force_limit_n, 0.0, 1000.0, true);
+  check_range("attempt.floor_clearance_m", floor_clearance_m, 0.0, 0.1);
+  check_range("attempt.wall_clearance_m", wall_clearance_m, 0.0, 0.1);
+  check_range("attempt.finger_thickness_m", finger_thickness_m, 0.0, 0.05, true);
+  check_range("attempt.finger_width_m", finger_width_m, 0.0, 0.1, true);
+  check_range("attempt.min_finger_depth_m", min_finger_depth_m, 0.0, 0.1);
+}
+
+GraspMotion grasp_motion(const Grasp& grasp, const AttemptConfig& config, const Workspace& workspace,
+                         double current_yaw_rad) {
+  GraspMotion m;
+  Eigen::Matrix3d R;
+  Eigen::Vector3d z = grasp.approach_world.normalized();
+  Eigen::Vector3d x = (grasp.closing_world - grasp.closing_world.dot(z) * z).normalized();
+  // A parallel gripper closes the same way turned by half a turn: take the
+  // turn that keeps the wrist nearer where it is.
+  if (std::abs(wrap_pi(std::atan2(x.y(), x.x()) - current_yaw_rad)) > M_PI_2) x = -x;
+  R.col(0) = x;
+  R.col(1) = z.cross(x);
+  R.col(2) = z;
+  const double depth = std::max(grasp.finger_depth_m, config.min_finger_depth_m);
+  Eigen::Vector3d p = grasp.centre_world_m + depth * z;
+  p.z() = std::max(p.z(), workspace.floor_z_m + config.floor_clearance_m);
+  m.grasp.linear() = R;
+  m.grasp.translation() = p;
+  m.pre_grasp = m.grasp;
+  m.pre_grasp.translation() -= config.approach_height_m * z;
+  m.pre_grasp.translation().z() =
+      std::max(m.pre_grasp.translation().z(), workspace.floor_z_m + config.lift_height_m);
+  m.lift = m.pre_grasp;
+  m.opening_m = grasp.opening_m + config.opening_margin_m;
+  return m;
+}
+
+bool footprint_clear(const GraspMotion& motion, const AttemptConfig& config, const Workspace& workspace,
+                     std::string* why) {
+  if (!workspace.walls) return true;
+  // The fingers' outer faces at the opening, across their width, at the
+  // grasp: four corners in the plane.
+  const Eigen::Vector3d c = motion.grasp.translation();
+  if (c.z() > workspace.floor_z_m + workspace.wall_height_m) return true;  // above the rim
+  const Eigen::Vector3d x = motion.grasp.linear().col(0);
+  const Eigen::Vector3d y = motion.grasp.linear().col(1);
+  const double half_span = 0.5 * motion.opening_m + config.finger_thickness_m;
+  const double half_width = 0.5 * config.finger_width_m;
+  const Eigen::Vector2d lo = workspace.task_centre_m.head<2>() - workspace.task_half_extent_m +
+                             Eigen::Vector2d::Constant(config.wall_clearance_m);
+  const Eigen::Vector2d hi = workspace.task_centre_m.head<2>() + workspace.task_half_extent_m -
+                             Eigen::Vector2d::Constant(config.wall_clearance_m);
+  for (int sx = -1; sx <= 1; sx += 2) {
+    for (int sy = -1; sy <= 1; sy += 2) {
+      const Eigen::Vector3d corner = c + sx * half_span * x + sy * half_width * y;
+      for (int k = 0; k < 2; ++k) {
+        if (corner[k] < lo[k] || corner[k] > hi[k]) {
+          if (why) {
+            std::ostringstream s;
+            s.setf(std::ios::fixed);
+            s.precision(3);
+            s << "finger corner at " << (k == 0 ? "x" : "y") << " = " << corner[k] << " m is outside the walls' ["
+              << lo[k] << ", " << hi[k] << "] m";
+            *why = s.str();
+          }
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+AttemptRecord run_attempt(Cell& cell, const AttemptPlan& attempt_plan, const AttemptConfig& config,
+                          int attempt_number, const std::function<void(const DepthFrame&, const PlanResult&)>& on_plan) {
+  const auto t_start = Clock::now();
+  const double sim_start = cell.referee->time_s();
+  AttemptRecord r;
+  r.attempt = attempt_number;
+  r.seed = attempt_plan.seed;
+  r.planner = to_string(attempt_plan.config.planner);
+  const std::set<std::string> before = in_task_space(cell.referee->objects());
+
+  bool moved = false;
+  auto finish = [&](Outcome outcome, std::string reason) {
+    r.outcome = outcome;
+    r.reason = std::move(reason);
+    if (outcome != Outcome::kError && moved) {
+      cell.gripper->open(cell.gripper->max_opening());
+      cell.arm->move_home();
+    }
+    if (outcome != Outcome::kError) {
+      const std::string failure = cell.referee->failure();
+      if (!failure.empty()) {
+        r.outcome = Outcome::kError;
+        r.reason = failure;
+      }
+    }
+    const std::vector<ObjectView> after = cell.referee->objects();
+    for (const auto& v : after) {
+      if (!v.finite && r.outcome != Outcome::kError) {
+        r.outcome = Outcome::kError;
+        r.reason = "object " + v.name + " has a non-finite state";
+      }
+      if (v.in_task_space) ++r.remaining;
+      if (before.count(v.name) && !v.in_task_space && v.name != r.object && !v.in_drop_box && !v.in_gripper)
+        ++r.knocked_out;
+    }
+    r.sim_time_s = cell.referee->time_s() - sim_start;
+    r.attempt_ms = ms_since(t_start);
+    return r;
+  };
+  auto sim_failed = [&]() -> std::string { return cell.referee->failure(); };
+
+  // Look and plan.
+  auto t0 = Clock::now();
+  const DepthFrame frame = cell.depth->capture();
+  r.render_ms = ms_since(t0);
+  t0 = Clock::now();
+  const PlanResult result = plan(attempt_plan.config, PlanInput{frame.depth, frame.camera, frame.roi}, attempt_plan.seed);
+  r.plan_ms = ms_since(t0);
+  if (on_plan) on_plan(frame, result);
+  if (!result.ok()) return finish(Outcome::kNoGrasp, result.reason);
+
+  // The best-ranked grasp that passes the checks before moving (the walls,
+  // the arm's reach); when none does, the first one's reason.
+  const double yaw_now = yaw_of(cell.arm->tcp());
+  const Grasp* chosen = nullptr;
+  GraspMotion motion;
+  Outcome rejected = Outcome::kNoGrasp;
+  std::string why;
+  for (const Grasp& candidate : result.grasps) {
+    const GraspMotion m = grasp_motion(candidate, config, cell.workspace, yaw_now);
+    std::string reason;
+    Outcome o = Outcome::kSuccess;
+    if (!footprint_clear(m, config, cell.workspace, &reason)) {
+      o = Outcome::kWallCollision;
+    } else if (!cell.arm->reachable(m.pre_grasp)) {
+      o = Outcome::kUnreachable;
+      reason = "no joint solution above the grasp at " + format_m(m.pre_grasp.translation());
+    } else if (!cell.arm->reachable(m.grasp)) {
+      o = Outcome::kUnreachable;
+      reason = "no joint solution at the grasp " + format_m(m.grasp.translation());
+    }
+    if (o == Outcome::kSuccess) {
+      chosen = &candidate;
+      motion = m;
+      break;
+    }
+    if (rejected == Outcome::kNoGrasp) {
+      rejected = o;
+      why = "rank " + std::to_string(candidate.rank) + ": " + reason;
+      r.score = candidate.score;
+      r.grasp_position_m = candidate.centre_world_m;
+      r.opening_m = candidate.opening_m;
+      r.grasp_yaw_rad = yaw_of(m.grasp);
+    }
+  }
+  if (!chosen) {
+    char count[64];
+    std::snprintf(count, sizeof count, " (all %zu ranked grasps fail the checks)", result.grasps.size());
+    return finish(rejected, why + count);
+  }
+  r.rank = chosen->rank;
+  r.score = chosen->score;
+  r.grasp_position_m = chosen->centre_world_m;
+  r.opening_m = chosen->opening_m;
+  r.grasp_yaw_rad = yaw_of(motion.grasp);
+
+  // Above the grasp, opened.
+  moved = true;
+  cell.gripper->open(motion.opening_m);
+  if (cell.arm->move_to(motion.pre_grasp) != MotionStatus::kDone)
+    return finish(Outcome::kUnreachable, "the move above the grasp failed");
+  if (auto f = sim_failed(); !f.empty()) return finish(Outcome::kError, f);
+
+  // Down along the approach, guarded.
+  ContactReport contact;
+  const MotionStatus down = cell.arm->move_linear(motion.grasp, config.descent_force_limit_n, &contact);
+  if (down == MotionStatus::kUnreachable)
+    return finish(Outcome::kUnreachable, "the straight descent leaves the arm's reach");
+  if (down == MotionStatus::kContact) {
+    const double short_m = cell.arm->tcp().translation().z() - motion.grasp.translation().z();
+    // Stopped on the bin or the table, or on an object well above the grasp
+    // depth: the fingers cannot reach around anything.
+    if (contact.with_environment || short_m > config.min_finger_depth_m) {
+      std::ostringstream s;
+      s.setf(std::ios::fixed);
+      s.precision(3);
+      s << "stopped " << short_m << " m above the grasp depth: " << contact.what << ", " << contact.force_n << " N";
+      cell.arm->move_linear(motion.pre_grasp, std::numeric_limits<double>::infinity(), nullptr);
+      return finish(Outcome::kCollision, s.str());
+    }
+  }
+  if (auto f = sim_failed(); !f.empty()) return finish(Outcome::kError, f);
+
+  // Close, lift, carry, release.
+  cell.gripper->close(config.grip_force_n);
+  if (!cell.gripper->holding()) {
+    cell.arm->move_linear(motion.lift, std::numeric_limits<double>::infinity(), nullptr);
+    char text[64];
+    std::snprintf(text, sizeof text, "the fingers closed to %.1f mm", 1000.0 * cell.gripper->opening());
+    return finish(Outcome::kClosedOnNothing, text);
+  }
+  cell.arm->move_linear(motion.lift, std::numeric_limits<double>::infinity(), nullptr);
+  r.object = held_object(cell.referee->objects());
+  if (r.object.empty() || !cell.gripper->holding()) return finish(Outcome::kSlipped, "lost while lifting");
+  cell.arm->move_home();
+  const std::string carried = held_object(cell.referee->objects());
+  if (carried.empty() || !cell.gripper->holding()) return finish(Outcome::kSlipped, "lost while carrying");
+  r.object = carried;
+  cell.gripper->open(cell.gripper->max_opening());
+  cell.referee->wait(0.6);
+  moved = false;  // already home and open
+  for (const auto& v : cell.referee->objects()) {
+    if (v.name == r.object) {
+      if (v.in_drop_box) return finish(Outcome::kSuccess, "");
+      return finish(Outcome::kDroppedOutside, "released over the drop box but did not land in it");
+    }
+  }
+  return finish(Outcome::kDroppedOutside, "the object is gone");
+}
+
+}  // namespace binpick::trial

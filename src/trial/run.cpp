@@ -1,0 +1,79 @@
+#include "binpick/trial/run.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "core/rng.hpp"
+#include "core/validate.hpp"
+
+namespace binpick::trial {
+
+void KPolicy::validate() const {
+  detail::check_int_range("k.k_min", k_min, 1, 1000);
+  detail::check_int_range("k.k_max", k_max, k_min, 1000);
+}
+
+int KPolicy::choose(std::uint64_t attempt_seed, int objects_present) const {
+  if (per_object) return std::max(1, objects_present);
+  detail::Rng rng(detail::derive_seed(attempt_seed, 0x4b));
+  return k_min + static_cast<int>(rng.below(static_cast<std::uint64_t>(k_max - k_min + 1)));
+}
+
+void RunConfig::validate() const {
+  plan.validate();
+  k.validate();
+  attempt.validate();
+  limits.validate();
+}
+
+std::uint64_t attempt_seed(std::uint64_t seed, int n) {
+  return detail::derive_seed(seed, static_cast<std::uint64_t>(n));
+}
+
+RunRecord run_clear(Cell& cell, const RunConfig& config, const std::function<void(const AttemptRecord&)>& on_attempt,
+                    const std::function<void(const DepthFrame&, const PlanResult&)>& on_first_plan) {
+  config.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  RunRecord run;
+  run.planner = to_string(config.plan.planner);
+  run.limits = config.limits;
+  for (const auto& v : cell.referee->objects()) {
+    if (v.in_task_space) {
+      ++run.objects;
+      run.object_names.push_back(v.name);
+    }
+  }
+  const int cap = config.limits.attempt_cap(run.objects);
+  int present = run.objects;
+  int consecutive_failures = 0;
+  run.end = RunEnd::kCleared;
+  while (present > 0) {
+    if (static_cast<int>(run.attempts.size()) >= cap) {
+      run.end = RunEnd::kAttemptCap;
+      break;
+    }
+    if (consecutive_failures >= config.limits.max_consecutive_failures) {
+      run.end = RunEnd::kFailureCap;
+      break;
+    }
+    const int n = static_cast<int>(run.attempts.size()) + 1;
+    AttemptPlan ap;
+    ap.seed = attempt_seed(config.seed, n);
+    ap.config = config.plan;
+    ap.config.kmeans.clusters = config.k.choose(ap.seed, present);
+    AttemptRecord a = run_attempt(cell, ap, config.attempt, n, n == 1 ? on_first_plan : nullptr);
+    present = a.remaining;
+    consecutive_failures = a.success() ? 0 : consecutive_failures + 1;
+    run.attempts.push_back(a);
+    if (on_attempt) on_attempt(run.attempts.back());
+    if (a.outcome == Outcome::kError) {
+      run.end = RunEnd::kError;
+      run.error = a.reason;
+      break;
+    }
+  }
+  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return run;
+}
+
+}  // namespace binpick::trial
