@@ -33,6 +33,11 @@ target_link_libraries(binpick_synthetic PUBLIC binpick::core PRIVATE binpick_war
 add_subdirectory(robot)
 add_subdirectory(objects)
 
+# binpick::trial — attempts, run records, metrics, reports (uses nlohmann_json,
+# found here for it and for binpick::io below).
+find_package(nlohmann_json 3 REQUIRED)
+add_subdirectory(trial)
+
 # binpick::sim — the MuJoCo cell and its off-screen renderer (OSMesa).
 find_package(mujoco 2.2 REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)  # libOSMesa itself is opened at run time
@@ -45,7 +50,6 @@ target_link_libraries(binpick_sim PUBLIC binpick::core binpick::robot binpick::o
 
 # binpick::io — the edges: depth, camera and config files, results.
 find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 add_library(binpick_io
   io/depth_io.cpp
   io/camera_io.cpp

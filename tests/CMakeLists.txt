@@ -34,4 +34,5 @@ binpick_add_test(sim_tests
 add_subdirectory(cli)
 add_subdirectory(robot)
 add_subdirectory(objects)
+add_subdirectory(trial)
 add_subdirectory(consumer)

@@ -21,7 +21,7 @@ class Progress {
   void advance(int done, const std::string& note);
   /// The total may grow (a run needs more attempts than expected).
   void add_total(int more);
-  /// Final line with the elapsed time.
+  /// Final line with the elapsed time (once; later calls write nothing).
   void finish();
   /// "1m05s", "12s", "2h03m".
   static std::string format_duration(double seconds);
@@ -40,7 +40,8 @@ class Progress {
   std::FILE* out_;
   bool terminal_ = false;
   bool quiet_ = false;
-  int last_decile_ = -1;
+  int last_decile_ = 0;
+  bool finished_ = false;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_write_;
   std::string line_locked() const;

@@ -87,20 +87,23 @@ struct RunRecord {
 ///   MT    = attempts to clear the task-space; the attempt cap when it did not clear
 ///   alpha = OP / NoT, beta = NoT / MT
 ///   GSR   = successes / attempts, DR = objects picked / objects spawned
+/// Ratios with a zero denominator are 0.
 struct RunMetrics {
   int not_ = 0;
   int op = 0;
   int mt = 0;
   bool cleared = false;
   double alpha = 0.0;   ///< fraction, [0, 1]
-  double beta = 0.0;    ///< fraction, (0, 1]
+  double beta = 0.0;    ///< fraction; above 1 when attempts knock objects out and the run clears in fewer than NoT
   int attempts = 0;
   int successes = 0;
   double gsr = 0.0;     ///< fraction
   double dr = 0.0;      ///< fraction
 };
 RunMetrics metrics(const RunRecord& run);
-/// The same from the raw counts (for the paper's own rows): NoT, OP, MT.
+/// The same from the raw counts (for the paper's own rows): NoT, OP, MT. The
+/// run is taken as cleared in MT attempts with min(NoT, MT) successes. Throws
+/// std::invalid_argument for negative counts or OP above NoT or MT.
 RunMetrics metrics_from_counts(int not_, int op, int mt);
 
 /// Mean and a 95% confidence interval (Student t) over repeats.

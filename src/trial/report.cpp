@@ -1,0 +1,537 @@
+#include "binpick/trial/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <locale>
+#include <map>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace binpick::trial {
+namespace {
+
+using nlohmann::json;
+
+// ---------------------------------------------------------------- formatting
+
+/// Fixed-point text that does not depend on the C or C++ global locale, so the
+/// same numbers give the same bytes everywhere. Negative zero prints as zero.
+std::string fixed(double v, int decimals) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  std::ostringstream out;
+  out.imbue(std::locale::classic());
+  out.setf(std::ios::fixed, std::ios::floatfield);
+  out.precision(decimals);
+  out << v;
+  std::string s = out.str();
+  if (!s.empty() && s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
+}
+
+/// RFC 4180 quoting for fields with separators, quotes or line breaks; a field
+/// starting with '#' is quoted too so that no data line reads as a comment.
+std::string csv_field(const std::string& s) {
+  const bool quote = s.find_first_of(",\"\r\n") != std::string::npos || (!s.empty() && s[0] == '#');
+  if (!quote) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  out += '"';
+  return out;
+}
+
+std::string csv_line(const std::vector<std::string>& fields) {
+  std::string line;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (i > 0) line += ',';
+    line += csv_field(fields[i]);
+  }
+  line += '\n';
+  return line;
+}
+
+/// Text for a single comment line: line breaks become spaces.
+std::string one_line(std::string s) {
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return s;
+}
+
+/// Compact JSON; bytes that are not UTF-8 become U+FFFD instead of throwing.
+std::string compact(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
+
+std::string csv_provenance(const ReportProvenance& p) {
+  std::string s = "# binpick " + one_line(p.version) + " commit " + one_line(p.git_commit) + " command " +
+                  one_line(p.command) + "\n";
+  s += "# configuration: " + compact(p.configuration) + "\n";
+  return s;
+}
+
+json jnumber(double v) { return std::isfinite(v) ? json(v) : json(); }
+
+// ---------------------------------------------------------------- attempt log
+
+std::vector<std::string> attempt_header(bool with_timing) {
+  std::vector<std::string> h = {"experiment", "planner", "repeat",     "scene_seed", "attempt",
+                                "seed",       "outcome", "reason",     "object",     "score",
+                                "grasp_x_m",  "grasp_y_m", "grasp_z_m", "yaw_rad",   "opening_m",
+                                "knocked_out", "remaining"};
+  if (with_timing) {
+    h.insert(h.end(), {"plan_ms", "render_ms", "attempt_ms"});
+  }
+  h.push_back("sim_time_s");
+  return h;
+}
+
+const std::string& attempt_planner(const RunRecord& run, const AttemptRecord& a) {
+  return a.planner.empty() ? run.planner : a.planner;
+}
+
+std::vector<std::string> attempt_fields(const RunRecord& run, const AttemptRecord& a, bool with_timing) {
+  std::vector<std::string> f = {run.experiment,
+                                attempt_planner(run, a),
+                                std::to_string(run.repeat),
+                                std::to_string(run.scene_seed),
+                                std::to_string(a.attempt),
+                                std::to_string(a.seed),
+                                to_string(a.outcome),
+                                a.reason,
+                                a.object,
+                                fixed(a.score, 4),
+                                fixed(a.grasp_position_m.x(), 6),
+                                fixed(a.grasp_position_m.y(), 6),
+                                fixed(a.grasp_position_m.z(), 6),
+                                fixed(a.grasp_yaw_rad, 6),
+                                fixed(a.opening_m, 6),
+                                std::to_string(a.knocked_out),
+                                std::to_string(a.remaining)};
+  if (with_timing) {
+    f.insert(f.end(), {fixed(a.plan_ms, 1), fixed(a.render_ms, 1), fixed(a.attempt_ms, 1)});
+  }
+  f.push_back(fixed(a.sim_time_s, 3));
+  return f;
+}
+
+std::string attempt_rows(const std::vector<RunRecord>& runs, bool with_timing) {
+  std::string s = csv_line(attempt_header(with_timing));
+  for (const RunRecord& run : runs) {
+    for (const AttemptRecord& a : run.attempts) s += csv_line(attempt_fields(run, a, with_timing));
+  }
+  return s;
+}
+
+// ---------------------------------------------------------------- Markdown
+
+/// Display width of UTF-8 text: code points, not bytes ("±", "—", "†").
+std::size_t display_width(const std::string& s) {
+  std::size_t n = 0;
+  for (unsigned char c : s) {
+    if ((c & 0xC0) != 0x80) ++n;
+  }
+  return n;
+}
+
+std::string md_cell(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '|') out += '\\';
+    out += (c == '\n' || c == '\r') ? ' ' : c;
+  }
+  return out;
+}
+
+/// A pipe table with its columns padded, so that it reads in a terminal as
+/// well as it renders on GitHub. `right` marks right-aligned (number) columns.
+class MdTable {
+ public:
+  MdTable(std::vector<std::string> header, std::vector<bool> right)
+      : header_(std::move(header)), right_(std::move(right)) {
+    right_.resize(header_.size(), false);
+  }
+  void add(std::vector<std::string> row) {
+    row.resize(header_.size());
+    rows_.push_back(std::move(row));
+  }
+  bool empty() const { return rows_.empty(); }
+  std::string str() const {
+    std::vector<std::vector<std::string>> cells;
+    cells.push_back(escaped(header_));
+    for (const auto& row : rows_) cells.push_back(escaped(row));
+    std::vector<std::size_t> width(header_.size(), 3);
+    for (const auto& row : cells) {
+      for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], display_width(row[c]));
+    }
+    std::string s = render(cells[0], width);
+    s += '|';
+    for (std::size_t c = 0; c < width.size(); ++c) {
+      s += ' ' + std::string(width[c] - (right_[c] ? 1 : 0), '-') + (right_[c] ? ":" : "") + " |";
+    }
+    s += '\n';
+    for (std::size_t r = 1; r < cells.size(); ++r) s += render(cells[r], width);
+    return s;
+  }
+
+ private:
+  static std::vector<std::string> escaped(const std::vector<std::string>& row) {
+    std::vector<std::string> out;
+    out.reserve(row.size());
+    for (const auto& c : row) out.push_back(md_cell(c));
+    return out;
+  }
+  std::string render(const std::vector<std::string>& row, const std::vector<std::size_t>& width) const {
+    std::string s = "|";
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      const std::string pad(width[c] - display_width(row[c]), ' ');
+      s += ' ' + (right_[c] ? pad + row[c] : row[c] + pad) + " |";
+    }
+    return s + '\n';
+  }
+  std::vector<std::string> header_;
+  std::vector<bool> right_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+const char* const kDash = "—";
+
+/// "9.8 ± 0.6"; the bare mean for one value; a dash for none.
+std::string ci_text(const MeanCi& ci, int decimals, double scale = 1.0) {
+  if (ci.n == 0) return kDash;
+  if (ci.n == 1) return fixed(scale * ci.mean, decimals);
+  return fixed(scale * ci.mean, decimals) + " ± " + fixed(scale * ci.half_width, decimals);
+}
+
+/// Planners in a fixed order (the known ones as `order` lists them), then any
+/// others as they first appear.
+std::vector<std::string> ordered_planners(const std::vector<std::string>& seen, const std::vector<std::string>& order) {
+  std::vector<std::string> out;
+  for (const auto& p : order) {
+    if (std::find(seen.begin(), seen.end(), p) != seen.end()) out.push_back(p);
+  }
+  for (const auto& p : seen) {
+    if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+  }
+  return out;
+}
+
+void add_unique(std::vector<std::string>& v, const std::string& s) {
+  if (std::find(v.begin(), v.end(), s) == v.end()) v.push_back(s);
+}
+
+/// The runs of one planner whose metrics count (runs that ended in a
+/// simulation error are left out) and how many were left out.
+struct PlannerRuns {
+  std::vector<RunMetrics> metrics;
+  std::vector<int> objects;
+  int errors = 0;
+  void add(const RunRecord& run) {
+    if (run.end == RunEnd::kError) {
+      ++errors;
+      return;
+    }
+    metrics.push_back(trial::metrics(run));
+    objects.push_back(run.objects);
+  }
+  template <typename F>
+  MeanCi ci(F f) const {
+    std::vector<double> v;
+    v.reserve(metrics.size());
+    for (const auto& m : metrics) v.push_back(f(m));
+    return mean_ci95(v);
+  }
+  std::string count_text() const {
+    std::string s = "n=" + std::to_string(metrics.size());
+    if (errors > 0) s += ", " + std::to_string(errors) + " error" + (errors > 1 ? "s" : "") + " left out";
+    return s;
+  }
+};
+
+MeanCi alpha_of(const PlannerRuns& r) { return r.ci([](const RunMetrics& m) { return m.alpha; }); }
+MeanCi beta_of(const PlannerRuns& r) { return r.ci([](const RunMetrics& m) { return m.beta; }); }
+
+const std::vector<std::string> kTable12Order = {"gdi", "random", "centroid", "min_eigen_axis", "highest_point"};
+const std::vector<std::string> kTable3Order = {"random", "centroid", "min_eigen_axis", "highest_point", "gdi"};
+
+/// Table I or II: the paper's row and binpick's rows for each experiment, then
+/// the averages.
+std::string paper_table(const std::vector<ExperimentSummaryInput>& experiments, const std::string& table,
+                        const std::string& paper_text_average) {
+  MdTable t({"Environment", "Source", "NoT", "OP", "MT", "alpha (%)", "beta (%)"},
+            {false, false, true, true, true, true, true});
+  std::vector<double> paper_alpha;
+  std::vector<double> paper_beta;
+  std::map<std::string, PlannerRuns> pooled;
+  std::vector<std::string> pooled_planners;
+  for (const auto& e : experiments) {
+    if (e.table != table) continue;
+    const std::string env = e.label.empty() ? e.name : e.label;
+    if (e.paper) {
+      const PaperRow& p = *e.paper;
+      t.add({env, "paper", std::to_string(p.not_), std::to_string(p.op), std::to_string(p.mt),
+             fixed(p.alpha_pct, 2), fixed(p.beta_pct, 2)});
+      paper_alpha.push_back(p.alpha_pct);
+      paper_beta.push_back(p.beta_pct);
+    }
+    std::vector<std::string> seen;
+    std::map<std::string, PlannerRuns> by_planner;
+    for (const auto& run : e.runs) {
+      add_unique(seen, run.planner);
+      by_planner[run.planner].add(run);
+      add_unique(pooled_planners, run.planner);
+      pooled[run.planner].add(run);
+    }
+    if (seen.empty()) {
+      t.add({env, "binpick (no runs)", kDash, kDash, kDash, kDash, kDash});
+      continue;
+    }
+    for (const auto& planner : ordered_planners(seen, kTable12Order)) {
+      const PlannerRuns& r = by_planner[planner];
+      std::string not_text = kDash;
+      if (!r.objects.empty()) {
+        const bool fixed_not = std::all_of(r.objects.begin(), r.objects.end(),
+                                           [&](int n) { return n == r.objects.front(); });
+        not_text = fixed_not ? std::to_string(r.objects.front())
+                             : ci_text(r.ci([](const RunMetrics& m) { return m.not_; }), 1);
+      }
+      t.add({env, "binpick " + planner + " (" + r.count_text() + ")", not_text,
+             ci_text(r.ci([](const RunMetrics& m) { return m.op; }), 1),
+             ci_text(r.ci([](const RunMetrics& m) { return m.mt; }), 1), ci_text(alpha_of(r), 2, 100.0),
+             ci_text(beta_of(r), 2, 100.0)});
+    }
+  }
+  if (t.empty()) return "_No experiments for this table._\n";
+  if (!paper_alpha.empty()) {
+    t.add({"**average**", "paper (" + std::to_string(paper_alpha.size()) + (paper_alpha.size() == 1 ? " experiment)" : " experiments)"), "", "", "",
+           fixed(mean_ci95(paper_alpha).mean, 2), fixed(mean_ci95(paper_beta).mean, 2)});
+  }
+  for (const auto& planner : ordered_planners(pooled_planners, kTable12Order)) {
+    const PlannerRuns& r = pooled[planner];
+    t.add({"**average**", "binpick " + planner + " (" + r.count_text() + ")", "", "", "",
+           ci_text(alpha_of(r), 2, 100.0), ci_text(beta_of(r), 2, 100.0)});
+  }
+  std::string s = t.str();
+  s += "\nbinpick: mean ± 95% confidence interval (Student t) over repeats; runs that ended in a simulation "
+       "error are left out. The binpick average pools every run of the table. The paper average is the mean "
+       "of the paper's rows above; the paper's text gives " +
+       paper_text_average + ".\n";
+  return s;
+}
+
+std::string paper_table3(const std::string& planner) {
+  if (planner == "random") return "15% (random strategy)";
+  if (planner == "centroid" || planner == "min_eigen_axis" || planner == "highest_point") {
+    return "92% no clutter, 40% clutter (heuristic strategies)";
+  }
+  if (planner == "gdi") return "95.5% no clutter, 88.18% clutter (proposed)";
+  return "";
+}
+
+std::string table3(const std::vector<ExperimentSummaryInput>& experiments) {
+  struct Row {
+    PlannerRuns clutter, separated, both;
+  };
+  std::map<std::string, Row> rows;
+  std::vector<std::string> seen;
+  PlannerRuns gdi_fallback_clutter, gdi_fallback_separated;
+  for (const auto& e : experiments) {
+    const bool clutter = e.arrangement == "clutter";
+    const bool separated = e.arrangement == "separated";
+    for (const auto& run : e.runs) {
+      if (e.table == "III") {
+        add_unique(seen, run.planner);
+        Row& row = rows[run.planner];
+        if (clutter) row.clutter.add(run);
+        if (separated) row.separated.add(run);
+        row.both.add(run);
+      } else if ((e.table == "I" || e.table == "II") && run.planner == "gdi") {
+        if (clutter) gdi_fallback_clutter.add(run);
+        if (separated) gdi_fallback_separated.add(run);
+      }
+    }
+  }
+  // GDI without Table III runs of an arrangement takes its Table I/II runs.
+  Row& gdi = rows["gdi"];
+  const auto total = [](const PlannerRuns& r) { return r.metrics.size() + static_cast<std::size_t>(r.errors); };
+  const bool clutter_fallback = total(gdi.clutter) == 0 && total(gdi_fallback_clutter) > 0;
+  const bool separated_fallback = total(gdi.separated) == 0 && total(gdi_fallback_separated) > 0;
+  const auto merge = [](PlannerRuns& into, const PlannerRuns& from) {
+    into.metrics.insert(into.metrics.end(), from.metrics.begin(), from.metrics.end());
+    into.objects.insert(into.objects.end(), from.objects.begin(), from.objects.end());
+    into.errors += from.errors;
+  };
+  if (clutter_fallback) {
+    gdi.clutter = gdi_fallback_clutter;
+    merge(gdi.both, gdi_fallback_clutter);
+  }
+  if (separated_fallback) {
+    gdi.separated = gdi_fallback_separated;
+    merge(gdi.both, gdi_fallback_separated);
+  }
+
+  std::vector<std::string> planners = kTable3Order;
+  for (const auto& p : seen) add_unique(planners, p);
+  MdTable t({"Planner", "alpha clutter (%)", "alpha separated (%)", "GSR (%)", "DR (%)", "runs", "Paper (Table III)"},
+            {false, true, true, true, true, true, false});
+  for (const auto& planner : planners) {
+    const Row& r = rows[planner];
+    std::string ac = ci_text(alpha_of(r.clutter), 2, 100.0);
+    std::string as = ci_text(alpha_of(r.separated), 2, 100.0);
+    if (planner == "gdi" && clutter_fallback) ac += " †";
+    if (planner == "gdi" && separated_fallback) as += " †";
+    std::string runs = std::to_string(r.both.metrics.size());
+    if (r.both.errors > 0) runs += " (+" + std::to_string(r.both.errors) + " error)";
+    t.add({planner, ac, as, ci_text(r.both.ci([](const RunMetrics& m) { return m.gsr; }), 2, 100.0),
+           ci_text(r.both.ci([](const RunMetrics& m) { return m.dr; }), 2, 100.0), runs, paper_table3(planner)});
+  }
+  t.add({"learning (Pinto & Gupta)", kDash, kDash, kDash, kDash, "0", "86.3% (40K trials)"});
+  std::string s = t.str();
+  s += "\nalpha = OP/NoT per run of the Table III experiments of each arrangement, GSR = successes/attempts and "
+       "DR = objects picked/spawned over both arrangements: mean ± 95% CI over runs, runs that ended in a "
+       "simulation error left out. The paper compares alpha only. GDI's row uses its Table III runs, the same "
+       "scenes as the other planners; an arrangement with no Table III GDI runs falls back to GDI's Table I/II "
+       "runs of that arrangement, marked †. The paper's heuristic figure covers the three heuristics together; "
+       "the learning strategy is not implemented in binpick.\n";
+  return s;
+}
+
+std::string failure_table(const std::vector<ExperimentSummaryInput>& experiments) {
+  // (planner, arrangement) -> runs, attempts, count per outcome.
+  struct Counts {
+    int runs = 0;
+    int attempts = 0;
+    std::map<Outcome, int> outcomes;
+  };
+  std::map<std::pair<std::string, std::string>, Counts> counts;
+  std::vector<std::string> planners_seen;
+  std::vector<std::string> arrangements_seen;
+  for (const auto& e : experiments) {
+    add_unique(arrangements_seen, e.arrangement);
+    for (const auto& run : e.runs) {
+      add_unique(planners_seen, run.planner);
+      Counts& c = counts[{run.planner, e.arrangement}];
+      ++c.runs;
+      for (const auto& a : run.attempts) {
+        ++c.attempts;
+        ++c.outcomes[a.outcome];
+      }
+    }
+  }
+  if (counts.empty()) return "_No runs._\n";
+  const std::vector<std::string> arrangements = ordered_planners(arrangements_seen, {"clutter", "separated"});
+  std::vector<std::string> header = {"Planner", "Arrangement", "runs", "attempts"};
+  std::vector<bool> right = {false, false, true, true};
+  const std::vector<Outcome> outcomes = all_outcomes();
+  for (Outcome o : outcomes) {
+    header.push_back(to_string(o));
+    right.push_back(true);
+  }
+  MdTable t(header, right);
+  for (const auto& planner : ordered_planners(planners_seen, kTable3Order)) {
+    for (const auto& arrangement : arrangements) {
+      const auto it = counts.find({planner, arrangement});
+      if (it == counts.end()) continue;
+      std::vector<std::string> row = {planner, arrangement.empty() ? kDash : arrangement,
+                                      std::to_string(it->second.runs), std::to_string(it->second.attempts)};
+      for (Outcome o : outcomes) {
+        const auto n = it->second.outcomes.find(o);
+        row.push_back(std::to_string(n == it->second.outcomes.end() ? 0 : n->second));
+      }
+      t.add(row);
+    }
+  }
+  return t.str() + "\nAttempts of every experiment, by how they ended.\n";
+}
+
+/// Text inside an HTML comment may not contain "--".
+std::string html_comment_safe(std::string s) {
+  for (std::size_t i = s.find("--"); i != std::string::npos; i = s.find("--", i)) s.replace(i, 2, "- -");
+  return s;
+}
+
+std::string code_span(std::string s) {
+  std::replace(s.begin(), s.end(), '`', '\'');
+  return "`" + one_line(s) + "`";
+}
+
+}  // namespace
+
+std::string attempts_csv(const ReportProvenance& provenance, const std::vector<RunRecord>& runs) {
+  return csv_provenance(provenance) + attempt_rows(runs, true);
+}
+
+std::string attempts_fingerprint(const std::vector<RunRecord>& runs) { return attempt_rows(runs, false); }
+
+std::string attempts_jsonl(const ReportProvenance& provenance, const std::vector<RunRecord>& runs) {
+  json head = {{"provenance",
+                {{"version", provenance.version},
+                 {"git_commit", provenance.git_commit},
+                 {"command", provenance.command},
+                 {"configuration", provenance.configuration}}}};
+  std::string s = compact(head) + "\n";
+  for (const RunRecord& run : runs) {
+    for (const AttemptRecord& a : run.attempts) {
+      json line = {{"experiment", run.experiment},
+                   {"planner", attempt_planner(run, a)},
+                   {"repeat", run.repeat},
+                   {"scene_seed", run.scene_seed},
+                   {"attempt", a.attempt},
+                   {"seed", a.seed},
+                   {"outcome", to_string(a.outcome)},
+                   {"reason", a.reason},
+                   {"object", a.object},
+                   {"score", jnumber(a.score)},
+                   {"grasp_position_m",
+                    json::array({jnumber(a.grasp_position_m.x()), jnumber(a.grasp_position_m.y()),
+                                 jnumber(a.grasp_position_m.z())})},
+                   {"grasp_yaw_rad", jnumber(a.grasp_yaw_rad)},
+                   {"opening_m", jnumber(a.opening_m)},
+                   {"knocked_out", a.knocked_out},
+                   {"remaining", a.remaining},
+                   {"plan_ms", jnumber(a.plan_ms)},
+                   {"render_ms", jnumber(a.render_ms)},
+                   {"attempt_ms", jnumber(a.attempt_ms)},
+                   {"sim_time_s", jnumber(a.sim_time_s)}};
+      s += compact(line) + "\n";
+    }
+  }
+  return s;
+}
+
+std::string runs_csv(const ReportProvenance& provenance, const std::vector<RunRecord>& runs) {
+  std::string s = csv_provenance(provenance);
+  s += csv_line({"experiment", "planner", "repeat", "scene_seed", "objects", "NoT", "OP", "MT", "cleared", "alpha",
+                 "beta", "attempts", "successes", "GSR", "DR", "end", "error", "wall_s"});
+  for (const RunRecord& run : runs) {
+    const RunMetrics m = metrics(run);
+    s += csv_line({run.experiment, run.planner, std::to_string(run.repeat), std::to_string(run.scene_seed),
+                   std::to_string(run.objects), std::to_string(m.not_), std::to_string(m.op), std::to_string(m.mt),
+                   m.cleared ? "true" : "false", fixed(m.alpha, 6), fixed(m.beta, 6), std::to_string(m.attempts),
+                   std::to_string(m.successes), fixed(m.gsr, 6), fixed(m.dr, 6), to_string(run.end), run.error,
+                   fixed(run.wall_s, 3)});
+  }
+  return s;
+}
+
+std::string tables_markdown(const ReportProvenance& provenance, const std::vector<ExperimentSummaryInput>& experiments) {
+  std::string s = "# binpick results: the tables of Pharswan et al.\n\n";
+  s += "_binpick " + one_line(provenance.version) + ", commit " + one_line(provenance.git_commit) + "_  \n";
+  s += "_command: " + code_span(provenance.command) + "_\n\n";
+  s += "<!-- configuration: " + html_comment_safe(compact(provenance.configuration)) + " -->\n\n";
+  s += "## Table I — cluttered environment\n\n";
+  s += paper_table(experiments, "I", "88.18% (alpha) and 88.292% (beta)");
+  s += "\n## Table II — no clutter\n\n";
+  s += paper_table(experiments, "II", "95.55% (alpha) and 95.83% (beta)");
+  s += "\n## Table III — comparison of strategies\n\n";
+  s += table3(experiments);
+  s += "\n## Failure reasons\n\n";
+  s += failure_table(experiments);
+  return s;
+}
+
+}  // namespace binpick::trial

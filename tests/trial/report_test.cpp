@@ -1,0 +1,426 @@
+#include "binpick/trial/report.hpp"
+
+#include <clocale>
+#include <limits>
+#include <locale>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace binpick::trial {
+namespace {
+
+using nlohmann::json;
+
+ReportProvenance provenance() {
+  ReportProvenance p;
+  p.version = "0.1.0";
+  p.git_commit = "abc1234";
+  p.command = "binpick trial --experiments paper.yaml";
+  p.configuration = {{"experiments", json::array({{{"name", "t1"}, {"seed", 42}}})}};
+  return p;
+}
+
+RunRecord run_of(const std::string& experiment, const std::string& planner, int repeat, int objects,
+                 const std::string& pattern, RunEnd end, Outcome failure = Outcome::kSlipped) {
+  RunRecord run;
+  run.experiment = experiment;
+  run.planner = planner;
+  run.repeat = repeat;
+  run.scene_seed = 1000u + static_cast<unsigned>(repeat);
+  run.objects = objects;
+  run.end = end;
+  run.wall_s = 12.5;
+  int n = 0;
+  for (char c : pattern) {
+    AttemptRecord a;
+    a.attempt = ++n;
+    a.seed = 77u + static_cast<unsigned>(n);
+    a.planner = planner;
+    a.outcome = c == 'S' ? Outcome::kSuccess : failure;
+    a.reason = c == 'S' ? "" : "lost while lifting";
+    a.object = c == 'S' ? "box_" + std::to_string(n) : "";
+    a.score = 0.98765;
+    a.grasp_position_m = Eigen::Vector3d(0.123456789, -0.0000001, 0.05);
+    a.grasp_yaw_rad = 1.5707963;
+    a.opening_m = 0.085;
+    a.remaining = objects - n;
+    a.plan_ms = 12.34;
+    a.render_ms = 9.5;
+    a.attempt_ms = 1500.06;
+    a.sim_time_s = 4.25;
+    run.attempts.push_back(a);
+  }
+  return run;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(' ');
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(' ') - a + 1);
+}
+
+/// The cells of every Markdown table row under `section` (up to the next
+/// "## " heading), separator rows left out.
+std::vector<std::vector<std::string>> table_rows(const std::string& markdown, const std::string& section) {
+  std::vector<std::vector<std::string>> rows;
+  bool inside = false;
+  for (const auto& line : lines_of(markdown)) {
+    if (line.rfind("## ", 0) == 0) {
+      inside = line == section;
+      continue;
+    }
+    if (!inside || line.empty() || line[0] != '|' || line.find("---") != std::string::npos) continue;
+    std::vector<std::string> cells;
+    std::string cell;
+    for (std::size_t i = 1; i < line.size(); ++i) {
+      if (line[i] == '|') {
+        cells.push_back(trim(cell));
+        cell.clear();
+      } else {
+        cell += line[i];
+      }
+    }
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+/// The row whose first cells are `key` (first and second column).
+std::vector<std::string> find_row(const std::vector<std::vector<std::string>>& rows, const std::string& first,
+                                  const std::string& second) {
+  for (const auto& r : rows) {
+    if (r.size() >= 2 && r[0] == first && r[1] == second) return r;
+  }
+  return {};
+}
+
+// ----------------------------------------------------------------- CSV
+
+TEST(AttemptsCsv, StartsWithProvenanceThenTheColumns) {
+  const auto lines = lines_of(attempts_csv(provenance(), {run_of("t1", "gdi", 0, 2, "SS", RunEnd::kCleared)}));
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[0], "# binpick 0.1.0 commit abc1234 command binpick trial --experiments paper.yaml");
+  EXPECT_EQ(lines[1], R"(# configuration: {"experiments":[{"name":"t1","seed":42}]})");
+  EXPECT_EQ(lines[2],
+            "experiment,planner,repeat,scene_seed,attempt,seed,outcome,reason,object,score,grasp_x_m,grasp_y_m,"
+            "grasp_z_m,yaw_rad,opening_m,knocked_out,remaining,plan_ms,render_ms,attempt_ms,sim_time_s");
+  EXPECT_EQ(lines[3], "t1,gdi,0,1000,1,78,success,,box_1,0.9877,0.123457,0.000000,0.050000,1.570796,0.085000,0,1,"
+                      "12.3,9.5,1500.1,4.250");
+}
+
+TEST(AttemptsCsv, QuotesFieldsWithCommasQuotesAndLineBreaks) {
+  RunRecord run = run_of("t1", "gdi", 0, 1, "F", RunEnd::kFailureCap, Outcome::kUnreachable);
+  run.attempts[0].reason = "no IK for \"pre-grasp\", waypoint 2";
+  run.attempts[0].object = "line\nbreak";
+  run.experiment = "#hash";
+  const auto lines = lines_of(attempts_csv(provenance(), {run}));
+  ASSERT_GE(lines.size(), 5u);
+  EXPECT_EQ(lines[3].rfind("\"#hash\",gdi,0,1000,1,78,unreachable,\"no IK for \"\"pre-grasp\"\", waypoint 2\","
+                           "\"line",
+                           0),
+            0u)
+      << lines[3];
+  EXPECT_EQ(lines[4].rfind("break\",0.9877,", 0), 0u) << lines[4];
+}
+
+TEST(AttemptsCsv, ProvenanceCommentsStayOnOneLine) {
+  ReportProvenance p = provenance();
+  p.command = "binpick trial\n--repeat 3";
+  const auto lines = lines_of(attempts_csv(p, {}));
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0], "# binpick 0.1.0 commit abc1234 command binpick trial --repeat 3");
+  EXPECT_EQ(lines[2].rfind("experiment,planner,", 0), 0u);
+}
+
+TEST(AttemptsCsv, SameRecordsGiveTheSameBytes) {
+  const std::vector<RunRecord> runs = {run_of("t1", "gdi", 0, 5, "SFSSFSS", RunEnd::kCleared),
+                                       run_of("t1", "gdi", 1, 3, "SSS", RunEnd::kCleared)};
+  const std::vector<RunRecord> copy = runs;
+  EXPECT_EQ(attempts_csv(provenance(), runs), attempts_csv(provenance(), copy));
+  EXPECT_EQ(attempts_jsonl(provenance(), runs), attempts_jsonl(provenance(), copy));
+  EXPECT_EQ(runs_csv(provenance(), runs), runs_csv(provenance(), copy));
+  EXPECT_EQ(tables_markdown(provenance(), {{"t1", "I", "Clutter(Red)", "clutter", std::nullopt, runs}}),
+            tables_markdown(provenance(), {{"t1", "I", "Clutter(Red)", "clutter", std::nullopt, copy}}));
+}
+
+/// A C++ locale that writes 1.234,5 (decimal comma, grouped thousands).
+struct CommaDecimal : std::numpunct<char> {
+  char do_decimal_point() const override { return ','; }
+  char do_thousands_sep() const override { return '.'; }
+  std::string do_grouping() const override { return "\3"; }
+};
+
+TEST(AttemptsCsv, NumbersIgnoreTheGlobalCppLocale) {
+  const std::vector<RunRecord> runs = {run_of("t1", "gdi", 0, 2, "SF", RunEnd::kFailureCap)};
+  const std::string before = attempts_csv(provenance(), runs) + runs_csv(provenance(), runs) +
+                             tables_markdown(provenance(), {{"t1", "I", "C", "clutter", std::nullopt, runs}});
+  const std::locale saved = std::locale::global(std::locale(std::locale::classic(), new CommaDecimal));
+  const std::string after = attempts_csv(provenance(), runs) + runs_csv(provenance(), runs) +
+                            tables_markdown(provenance(), {{"t1", "I", "C", "clutter", std::nullopt, runs}});
+  std::locale::global(saved);
+  EXPECT_EQ(before, after);
+  EXPECT_NE(before.find(",1500.1,"), std::string::npos);
+}
+
+TEST(AttemptsCsv, NumbersIgnoreTheCLocale) {
+  const std::vector<RunRecord> runs = {run_of("t1", "gdi", 0, 2, "SF", RunEnd::kFailureCap)};
+  const std::string before = attempts_csv(provenance(), runs) + attempts_jsonl(provenance(), runs);
+  const std::string saved = std::setlocale(LC_ALL, nullptr);
+  const char* comma_locale = nullptr;
+  for (const char* name : {"de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8", "fr_FR.utf8"}) {
+    if (std::setlocale(LC_ALL, name) != nullptr) {
+      comma_locale = name;
+      break;
+    }
+  }
+  if (comma_locale == nullptr) GTEST_SKIP() << "no C locale with a decimal comma installed";
+  const std::string after = attempts_csv(provenance(), runs) + attempts_jsonl(provenance(), runs);
+  std::setlocale(LC_ALL, saved.c_str());
+  EXPECT_EQ(before, after);
+}
+
+TEST(Fingerprint, LeavesOutTimingAndProvenance) {
+  RunRecord a = run_of("t1", "gdi", 0, 3, "SFS", RunEnd::kAttemptCap);
+  RunRecord b = a;
+  for (auto& attempt : b.attempts) {
+    attempt.plan_ms *= 3;
+    attempt.render_ms += 1;
+    attempt.attempt_ms = 99;
+  }
+  EXPECT_EQ(attempts_fingerprint({a}), attempts_fingerprint({b}));
+  EXPECT_NE(attempts_csv(provenance(), {a}), attempts_csv(provenance(), {b}));
+  const auto lines = lines_of(attempts_fingerprint({a}));
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[0],
+            "experiment,planner,repeat,scene_seed,attempt,seed,outcome,reason,object,score,grasp_x_m,grasp_y_m,"
+            "grasp_z_m,yaw_rad,opening_m,knocked_out,remaining,sim_time_s");
+  EXPECT_EQ(lines[2], "t1,gdi,0,1000,2,79,slipped,lost while lifting,,0.9877,0.123457,0.000000,0.050000,1.570796,"
+                      "0.085000,0,1,4.250");
+  // A different outcome changes it.
+  b.attempts[1].outcome = Outcome::kCollision;
+  EXPECT_NE(attempts_fingerprint({a}), attempts_fingerprint({b}));
+}
+
+// ----------------------------------------------------------------- JSON lines
+
+TEST(AttemptsJsonl, ProvenanceFirstThenOneObjectPerAttempt) {
+  const std::string text = attempts_jsonl(provenance(), {run_of("t1", "gdi", 2, 4, "SFS", RunEnd::kError)});
+  const auto lines = lines_of(text);
+  ASSERT_EQ(lines.size(), 4u);
+  const json head = json::parse(lines[0]);
+  ASSERT_TRUE(head.contains("provenance"));
+  EXPECT_EQ(head["provenance"]["version"], "0.1.0");
+  EXPECT_EQ(head["provenance"]["git_commit"], "abc1234");
+  EXPECT_EQ(head["provenance"]["configuration"]["experiments"][0]["seed"], 42);
+  const json second = json::parse(lines[2]);
+  EXPECT_EQ(second["experiment"], "t1");
+  EXPECT_EQ(second["repeat"], 2);
+  EXPECT_EQ(second["attempt"], 2);
+  EXPECT_EQ(second["outcome"], "slipped");
+  EXPECT_EQ(second["reason"], "lost while lifting");
+  EXPECT_DOUBLE_EQ(second["grasp_position_m"][0].get<double>(), 0.123456789);
+  EXPECT_DOUBLE_EQ(second["plan_ms"].get<double>(), 12.34);
+  EXPECT_EQ(json::parse(lines[3])["object"], "box_3");
+}
+
+TEST(AttemptsJsonl, NonFiniteNumbersAreNullAndBadUtf8IsReplaced) {
+  RunRecord run = run_of("t1", "gdi", 0, 1, "F", RunEnd::kError, Outcome::kError);
+  run.attempts[0].score = std::numeric_limits<double>::quiet_NaN();
+  run.attempts[0].reason = std::string("bad \xff byte");
+  const auto lines = lines_of(attempts_jsonl(provenance(), {run}));
+  ASSERT_EQ(lines.size(), 2u);
+  const json j = json::parse(lines[1]);
+  EXPECT_TRUE(j["score"].is_null());
+  EXPECT_EQ(j["reason"], "bad \xef\xbf\xbd byte");
+  EXPECT_EQ(j["outcome"], "error");
+}
+
+// ----------------------------------------------------------------- runs.csv
+
+TEST(RunsCsv, OneLinePerRunWithItsMetrics) {
+  const auto lines = lines_of(runs_csv(provenance(), {run_of("t1", "gdi", 0, 5, "SFSSFSS", RunEnd::kCleared),
+                                                      run_of("t1", "gdi", 1, 3, "SFFFFFFF", RunEnd::kAttemptCap)}));
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[0].rfind("# binpick 0.1.0 commit abc1234", 0), 0u);
+  EXPECT_EQ(lines[2],
+            "experiment,planner,repeat,scene_seed,objects,NoT,OP,MT,cleared,alpha,beta,attempts,successes,GSR,DR,"
+            "end,error,wall_s");
+  EXPECT_EQ(lines[3], "t1,gdi,0,1000,5,5,3,7,true,0.600000,0.714286,7,5,0.714286,1.000000,cleared,,12.500");
+  EXPECT_EQ(lines[4], "t1,gdi,1,1001,3,3,1,8,false,0.333333,0.375000,8,1,0.125000,0.333333,attempt_cap,,12.500");
+}
+
+// ----------------------------------------------------------------- tables
+
+std::vector<ExperimentSummaryInput> paper_experiments() {
+  ExperimentSummaryInput red;
+  red.name = "table1_clutter_red_5";
+  red.table = "I";
+  red.label = "Clutter(Red)";
+  red.arrangement = "clutter";
+  red.paper = PaperRow{11, 10, 12, 90.90, 91.67};
+  // OP 5, 3, 4; MT 5, 7, 6; one run that failed in simulation.
+  red.runs = {run_of(red.name, "gdi", 0, 5, "SSSSS", RunEnd::kCleared),
+              run_of(red.name, "gdi", 1, 5, "SFSSFSS", RunEnd::kCleared),
+              run_of(red.name, "gdi", 2, 5, "SSFSSS", RunEnd::kCleared),
+              run_of(red.name, "gdi", 3, 5, "SF", RunEnd::kError, Outcome::kError)};
+
+  ExperimentSummaryInput red2;
+  red2.name = "table1_clutter_red_10";
+  red2.table = "I";
+  red2.label = "Clutter(Red)";
+  red2.arrangement = "clutter";
+  red2.paper = PaperRow{10, 8, 13, 80, 76.92};
+
+  ExperimentSummaryInput wood;
+  wood.name = "table2_separated_wood";
+  wood.table = "II";
+  wood.label = "Seperated(Wood)";
+  wood.arrangement = "separated";
+  wood.paper = PaperRow{15, 15, 15, 100, 100};
+  wood.runs = {run_of(wood.name, "gdi", 0, 3, "SSS", RunEnd::kCleared)};
+
+  ExperimentSummaryInput t3c;
+  t3c.name = "table3_clutter";
+  t3c.table = "III";
+  t3c.label = "Clutter";
+  t3c.arrangement = "clutter";
+  t3c.runs = {run_of(t3c.name, "random", 0, 4, "SFFFF", RunEnd::kFailureCap, Outcome::kNoGrasp),
+              run_of(t3c.name, "gdi", 0, 4, "SSSS", RunEnd::kCleared)};
+
+  ExperimentSummaryInput t3s;
+  t3s.name = "table3_separated";
+  t3s.table = "III";
+  t3s.label = "Separated";
+  t3s.arrangement = "separated";
+  t3s.runs = {run_of(t3s.name, "random", 0, 4, "SSFSS", RunEnd::kCleared, Outcome::kClosedOnNothing)};
+  return {red, red2, wood, t3c, t3s};
+}
+
+TEST(TablesMarkdown, HasTheSectionsAndTheProvenance) {
+  const std::string md = tables_markdown(provenance(), paper_experiments());
+  EXPECT_EQ(md.rfind("# binpick results", 0), 0u);
+  EXPECT_NE(md.find("_binpick 0.1.0, commit abc1234_"), std::string::npos);
+  EXPECT_NE(md.find("`binpick trial --experiments paper.yaml`"), std::string::npos);
+  EXPECT_NE(md.find(R"(<!-- configuration: {"experiments":[{"name":"t1","seed":42}]} -->)"), std::string::npos);
+  const auto i = md.find("## Table I — cluttered environment");
+  const auto ii = md.find("## Table II — no clutter");
+  const auto iii = md.find("## Table III — comparison of strategies");
+  const auto f = md.find("## Failure reasons");
+  ASSERT_NE(i, std::string::npos);
+  ASSERT_NE(ii, std::string::npos);
+  ASSERT_NE(iii, std::string::npos);
+  ASSERT_NE(f, std::string::npos);
+  EXPECT_LT(i, ii);
+  EXPECT_LT(ii, iii);
+  EXPECT_LT(iii, f);
+}
+
+TEST(TablesMarkdown, TableOnePutsThePaperRowBesideBinpicksMeanAndCi) {
+  const auto rows = table_rows(tables_markdown(provenance(), paper_experiments()),
+                               "## Table I — cluttered environment");
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"Environment", "Source", "NoT", "OP", "MT", "alpha (%)", "beta (%)"}));
+  EXPECT_EQ(find_row(rows, "Clutter(Red)", "paper"),
+            (std::vector<std::string>{"Clutter(Red)", "paper", "11", "10", "12", "90.90", "91.67"}));
+  // Hand-computed: OP {5,3,4}, MT {5,7,6}, alpha {1, .6, .8}, beta {1, 5/7, 5/6};
+  // half width t(0.975, 2) s / sqrt(3) = 2.484138 s.
+  EXPECT_EQ(find_row(rows, "Clutter(Red)", "binpick gdi (n=3, 1 error left out)"),
+            (std::vector<std::string>{"Clutter(Red)", "binpick gdi (n=3, 1 error left out)", "5", "4.0 ± 2.5",
+                                      "6.0 ± 2.5", "80.00 ± 49.68", "84.92 ± 35.65"}));
+  // The second experiment has a paper row and no runs.
+  EXPECT_EQ(find_row(rows, "Clutter(Red)", "binpick (no runs)").size(), 7u);
+  // Paper average: (90.90 + 80) / 2 and the pooled binpick runs.
+  const auto paper_avg = find_row(rows, "**average**", "paper (2 experiments)");
+  ASSERT_EQ(paper_avg.size(), 7u);
+  EXPECT_EQ(paper_avg[5], "85.45");
+  const auto binpick_avg = find_row(rows, "**average**", "binpick gdi (n=3, 1 error left out)");
+  ASSERT_EQ(binpick_avg.size(), 7u);
+  EXPECT_EQ(binpick_avg[5], "80.00 ± 49.68");
+}
+
+TEST(TablesMarkdown, TableTwoUsesItsOwnExperiments) {
+  const auto rows = table_rows(tables_markdown(provenance(), paper_experiments()), "## Table II — no clutter");
+  EXPECT_EQ(find_row(rows, "Seperated(Wood)", "paper"),
+            (std::vector<std::string>{"Seperated(Wood)", "paper", "15", "15", "15", "100.00", "100.00"}));
+  EXPECT_EQ(find_row(rows, "Seperated(Wood)", "binpick gdi (n=1)"),
+            (std::vector<std::string>{"Seperated(Wood)", "binpick gdi (n=1)", "3", "3.0", "3.0", "100.00",
+                                      "100.00"}));
+  EXPECT_TRUE(find_row(rows, "Clutter(Red)", "paper").empty());
+}
+
+TEST(TablesMarkdown, TableThreeComparesPlannersWithThePaper) {
+  const auto rows =
+      table_rows(tables_markdown(provenance(), paper_experiments()), "## Table III — comparison of strategies");
+  ASSERT_GE(rows.size(), 7u);
+  EXPECT_EQ(rows[0][0], "Planner");
+  EXPECT_EQ(rows[1][0], "random");
+  EXPECT_EQ(rows[2][0], "centroid");
+  EXPECT_EQ(rows[3][0], "min_eigen_axis");
+  EXPECT_EQ(rows[4][0], "highest_point");
+  EXPECT_EQ(rows[5][0], "gdi");
+  EXPECT_EQ(rows[6][0], "learning (Pinto & Gupta)");
+  // random: clutter SFFF.. -> OP 1 of 4; separated SSFS -> 3 of 4.
+  // GSR {1/5, 4/5}: 50 ± 12.706205 * 0.424264 / sqrt(2) = 381.19.
+  EXPECT_EQ(rows[1], (std::vector<std::string>{"random", "25.00", "75.00", "50.00 ± 381.19", "62.50 ± 476.48", "2",
+                                               "15% (random strategy)"}));
+  EXPECT_EQ(rows[2][1], "—");
+  EXPECT_NE(rows[2][6].find("92% no clutter, 40% clutter"), std::string::npos);
+  // gdi: Table III clutter run, separated from Table II (marked).
+  EXPECT_EQ(rows[5][1], "100.00");
+  EXPECT_EQ(rows[5][2], "100.00 †");
+  EXPECT_EQ(rows[5][5], "2");
+  EXPECT_NE(rows[5][6].find("95.5% no clutter, 88.18% clutter"), std::string::npos);
+  EXPECT_NE(rows[6][6].find("86.3%"), std::string::npos);
+}
+
+TEST(TablesMarkdown, FailureReasonsCountOutcomesPerPlannerAndArrangement) {
+  const auto rows = table_rows(tables_markdown(provenance(), paper_experiments()), "## Failure reasons");
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"Planner", "Arrangement", "runs", "attempts", "success", "no_grasp",
+                                               "unreachable", "wall_collision", "collision", "closed_on_nothing",
+                                               "slipped", "dropped_outside", "error"}));
+  EXPECT_EQ(find_row(rows, "random", "clutter"),
+            (std::vector<std::string>{"random", "clutter", "1", "5", "1", "4", "0", "0", "0", "0", "0", "0", "0"}));
+  EXPECT_EQ(find_row(rows, "random", "separated"),
+            (std::vector<std::string>{"random", "separated", "1", "5", "4", "0", "0", "0", "0", "1", "0", "0", "0"}));
+  // gdi in clutter: Table I's 4 runs (5 + 7 + 6 + 2 attempts: 16 successes,
+  // 3 slips, 1 error) and Table III's run (4 successes).
+  EXPECT_EQ(find_row(rows, "gdi", "clutter"),
+            (std::vector<std::string>{"gdi", "clutter", "5", "24", "20", "0", "0", "0", "0", "0", "3", "0", "1"}));
+}
+
+TEST(TablesMarkdown, ColumnsArePaddedToOneWidth) {
+  const std::string md = tables_markdown(provenance(), paper_experiments());
+  std::vector<std::size_t> widths;
+  bool inside = false;
+  for (const auto& line : lines_of(md)) {
+    if (line.rfind("## Table I ", 0) == 0) inside = true;
+    else if (line.rfind("## ", 0) == 0) inside = false;
+    if (!inside || line.empty() || line[0] != '|') continue;
+    std::size_t w = 0;
+    for (unsigned char c : line) w += (c & 0xC0) != 0x80;
+    widths.push_back(w);
+  }
+  ASSERT_GT(widths.size(), 3u);
+  for (std::size_t w : widths) EXPECT_EQ(w, widths.front());
+}
+
+TEST(TablesMarkdown, EmptyInputSaysSo) {
+  const std::string md = tables_markdown(provenance(), {});
+  EXPECT_NE(md.find("## Table I — cluttered environment\n\n_No experiments for this table._"), std::string::npos);
+  EXPECT_NE(md.find("## Failure reasons\n\n_No runs._"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace binpick::trial
