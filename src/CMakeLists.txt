@@ -34,7 +34,8 @@ add_subdirectory(robot)
 add_subdirectory(objects)
 
 # binpick::trial — the pick attempt and the clear-the-bin run over small
-# interfaces, records, metrics, reports.
+# interfaces, run records, metrics, reports (uses nlohmann_json,
+# found here for it and for binpick::io below).
 find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(trial)
 
@@ -51,7 +52,6 @@ target_link_libraries(binpick_sim PUBLIC binpick::core binpick::robot binpick::o
 
 # binpick::io — the edges: depth, camera and config files, results.
 find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 add_library(binpick_io
   io/depth_io.cpp
   io/camera_io.cpp
