@@ -13,6 +13,8 @@ packages=(
   # The MuJoCo cell: MuJoCo 2.2.2 (its CMake package names libqhull's headers),
   # OSMesa for off-screen rendering, and the stock viewer mujoco-simulate.
   libmujoco-dev libqhull-dev libosmesa6-dev libmujoco-samples
+  # Importing user meshes: assimp reads them, HACD (Bullet extras) decomposes them.
+  libassimp-dev libbullet-extras-dev
 )
 
 missing=()

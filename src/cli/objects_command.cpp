@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "binpick/objects/catalog.hpp"
+#include "binpick/objects/import.hpp"
 #include "binpick/sim/cell.hpp"
 #include "binpick/sim/renderer.hpp"
 #include "binpick/sim/scene_builder.hpp"
@@ -22,15 +23,37 @@ namespace binpick::cli {
 namespace {
 
 struct ObjectsOptions {
-  std::string catalog;  // empty: the built-in one
+  std::string catalog;  // empty: the built-in one (or the user one with --user)
+  bool user = false;
   std::vector<std::string> names;
   double max_time_s = 2.0;
   std::string out;
+  // import
+  std::string file;
+  std::string name;
+  std::string units;
+  double scale = std::nan("");  // NaN: not given (from --units, default m)
+  double mass_kg = std::nan("");
+  double density = std::nan("");
+  std::string up;
+  double friction = 0.8;
 };
 
-objects::Catalog load(const ObjectsOptions& o) {
-  return objects::read_catalog(o.catalog.empty() ? objects::builtin_catalog_path(sim::data_dir()) : o.catalog);
+// --catalog FILE or FOLDER (its catalog.yaml), --user (the user folder's), or
+// the built-in one.
+std::string catalog_path(const ObjectsOptions& o) {
+  if (o.user && !o.catalog.empty()) throw std::runtime_error("--user and --catalog: give one of them");
+  std::string path = o.user ? objects::default_user_objects_folder() : o.catalog;
+  if (path.empty()) return objects::builtin_catalog_path(sim::data_dir());
+  if (o.user || std::filesystem::is_directory(path)) path = (std::filesystem::path(path) / "catalog.yaml").string();
+  return path;
 }
+
+objects::Catalog load(const ObjectsOptions& o) { return objects::read_catalog(catalog_path(o)); }
+
+std::vector<cv::Mat3b> render_thumbnails(const objects::Catalog& catalog,
+                                         const std::vector<const objects::CatalogEntry*>& entries, int width,
+                                         int height);
 
 int run_list(const ObjectsOptions& o) {
   const objects::Catalog catalog = load(o);
@@ -47,16 +70,25 @@ int run_list(const ObjectsOptions& o) {
   return kExitOk;
 }
 
+// Details of each object, and a thumbnail of each in --out (default: the
+// working folder) as <name>_thumbnail.png.
 int run_show(const ObjectsOptions& o) {
   const objects::Catalog catalog = load(o);
-  int code = kExitOk;
+  std::vector<const objects::CatalogEntry*> entries;
   for (const std::string& name : o.names) {
     const objects::CatalogEntry* e = catalog.find(name);
     if (!e) {
       std::cerr << "binpick objects show: error: " << catalog.folder << ": no object '" << name << "'\n";
-      code = kExitBadInput;
-      continue;
+      return kExitBadInput;
     }
+    entries.push_back(e);
+  }
+  const std::vector<cv::Mat3b> thumbs = render_thumbnails(catalog, entries, 320, 240);
+  io::OutputSet out;
+  const std::string dir = o.out.empty() ? "." : o.out;
+  for (std::size_t i = 0; i < entries.size(); ++i) out.add(entries[i]->name + "_thumbnail.png", io::encode_png(thumbs[i]));
+  out.commit(dir);
+  for (const objects::CatalogEntry* e : entries) {
     std::printf("%s (%s): %s\n", e->name.c_str(), e->category.c_str(), e->stands_for.c_str());
     std::printf("  size       %.1f x %.1f x %.1f cm\n", 100 * e->dimensions_m.x(), 100 * e->dimensions_m.y(),
                 100 * e->dimensions_m.z());
@@ -67,9 +99,43 @@ int run_show(const ObjectsOptions& o) {
                 e->inertia_kg_m2[5]);
     std::printf("  friction   %.2f\n  parts      %d convex\n  visual     %s\n", e->friction, e->parts(),
                 e->visual_file.c_str());
+    if (!e->source_sha256.empty()) std::printf("  source     sha256 %s\n", e->source_sha256.c_str());
     if (!e->note.empty()) std::printf("  note       %s\n", e->note.c_str());
+    std::printf("  thumbnail  %s\n", (std::filesystem::path(dir) / (e->name + "_thumbnail.png")).string().c_str());
   }
-  return code;
+  return kExitOk;
+}
+
+// binpick objects import FILE: the library does the work; this turns the
+// options into ImportOptions and reports.
+int run_import(const ObjectsOptions& o) {
+  objects::ImportOptions opt;
+  opt.name = o.name;
+  if (!o.units.empty()) {
+    if (o.units == "mm") opt.scale = 0.001;
+    else if (o.units == "cm") opt.scale = 0.01;
+    else if (o.units == "m") opt.scale = 1.0;
+    else throw objects::ImportError(o.file + ": unknown --units '" + o.units + "' (mm, cm or m)");
+  }
+  if (!std::isnan(o.scale)) opt.scale = o.scale;
+  if (!std::isnan(o.mass_kg)) opt.mass_kg = o.mass_kg;
+  if (!std::isnan(o.density)) opt.density_kg_m3 = o.density;
+  if (o.up == "y") opt.up = objects::UpAxis::kY;
+  else if (o.up == "z") opt.up = objects::UpAxis::kZ;
+  else if (!o.up.empty()) throw objects::ImportError(o.file + ": unknown --up '" + o.up + "' (y or z)");
+  opt.friction = o.friction;
+  const std::string folder = o.out.empty() ? objects::default_user_objects_folder() : o.out;
+  const std::string builtin = std::filesystem::path(objects::builtin_catalog_path(sim::data_dir())).parent_path().string();
+  const objects::ImportResult r = objects::import_mesh(o.file, opt);
+  objects::write_user_object(folder, r, {builtin});
+  for (const std::string& w : r.warnings) std::cerr << "binpick objects import: warning: " << o.file << ": " << w << "\n";
+  const auto& e = r.entry;
+  std::printf("imported %s: %.1f x %.1f x %.1f cm, %.0f g, volume %.1f cm^3, %d convex parts, %zu visual triangles\n",
+              e.name.c_str(), 100 * e.dimensions_m.x(), 100 * e.dimensions_m.y(), 100 * e.dimensions_m.z(),
+              1000 * e.mass_kg, 1e6 * e.volume_m3, e.parts(), r.visual.triangles.size());
+  std::printf("wrote %s and %s\n", (std::filesystem::path(folder) / e.name).string().c_str(),
+              (std::filesystem::path(folder) / "catalog.yaml").string().c_str());
+  return kExitOk;
 }
 
 int run_validate(const ObjectsOptions& o) {
@@ -106,17 +172,18 @@ int run_validate(const ObjectsOptions& o) {
   return failed == 0 ? kExitOk : 1;
 }
 
-// A thumbnail of every object, 10 to a row, named: the objects are placed
-// apart well beyond the cell, and the Kinect camera is moved to look at each
-// from 40 deg above, at a distance that fits the object.
-int run_sheet(const ObjectsOptions& o) {
-  const objects::Catalog catalog = load(o);
+// Thumbnails of `entries`, each width x height: the objects are placed apart
+// well beyond the cell, and the Kinect camera is moved to look at each from
+// 40 deg above, at a distance that fits the object. Used by `sheet` and
+// `show`.
+std::vector<cv::Mat3b> render_thumbnails(const objects::Catalog& catalog,
+                                         const std::vector<const objects::CatalogEntry*>& entries, int width,
+                                         int height) {
   sim::SceneSpec spec;
   spec.environment = "table";
   spec.arm = false;
-  for (std::size_t i = 0; i < catalog.objects.size(); ++i) {
-    const auto& e = catalog.objects[i];
-    spec.objects.push_back({e.name, "sheet_" + std::to_string(i),
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    spec.objects.push_back({entries[i]->name, "sheet_" + std::to_string(i),
                             Eigen::Vector3d(3.0 + 1.0 * double(i % 10), 3.0 + 1.0 * double(i / 10), 0.0),
                             Eigen::Quaterniond::Identity()});
   }
@@ -124,14 +191,12 @@ int run_sheet(const ObjectsOptions& o) {
   sim::set_clip_planes(model.get(), 0.02, 20.0);
   sim::DataPtr data = sim::make_data(model.get());
   mj_forward(model.get(), data.get());
-  constexpr int kW = 256, kH = 192, kColumns = 10, kLabel = 22;
-  auto renderer = sim::make_renderer(sim::RenderBackend::kOsmesa, kW, kH);
+  auto renderer = sim::make_renderer(sim::RenderBackend::kOsmesa, width, height);
   const int camera = sim::camera_id(model.get(), "kinect");
-  const int rows = (static_cast<int>(catalog.objects.size()) + kColumns - 1) / kColumns;
-  cv::Mat3b sheet(rows * (kH + kLabel), kColumns * kW, cv::Vec3b(40, 40, 40));
   const double half_fov = 0.5 * model->cam_fovy[camera] * M_PI / 180.0;
-  for (std::size_t i = 0; i < catalog.objects.size(); ++i) {
-    const auto& e = catalog.objects[i];
+  std::vector<cv::Mat3b> out;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const auto& e = *entries[i];
     const Eigen::Vector3d centre(data->xpos + 3 * mj_name2id(model.get(), mjOBJ_BODY, spec.objects[i].body_name.c_str()));
     const double distance = 0.75 * e.dimensions_m.norm() / std::tan(half_fov);
     const double elevation = 40.0 * M_PI / 180.0;
@@ -145,11 +210,25 @@ int run_sheet(const ObjectsOptions& o) {
     for (int k = 0; k < 3; ++k) data->cam_xpos[3 * camera + k] = eye[k];
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) data->cam_xmat[9 * camera + 3 * r + c] = R(r, c);
-    const sim::Frame frame = renderer->render(model.get(), data.get(), camera, {false, true, false});
+    out.push_back(renderer->render(model.get(), data.get(), camera, {false, true, false}).rgb.clone());
+  }
+  return out;
+}
+
+// A named thumbnail of every object, 10 to a row.
+int run_sheet(const ObjectsOptions& o) {
+  const objects::Catalog catalog = load(o);
+  constexpr int kW = 256, kH = 192, kColumns = 10, kLabel = 22;
+  std::vector<const objects::CatalogEntry*> entries;
+  for (const auto& e : catalog.objects) entries.push_back(&e);
+  const std::vector<cv::Mat3b> thumbs = render_thumbnails(catalog, entries, kW, kH);
+  const int rows = (static_cast<int>(catalog.objects.size()) + kColumns - 1) / kColumns;
+  cv::Mat3b sheet(rows * (kH + kLabel), kColumns * kW, cv::Vec3b(40, 40, 40));
+  for (std::size_t i = 0; i < catalog.objects.size(); ++i) {
     const int x = static_cast<int>(i) % kColumns * kW, y = static_cast<int>(i) / kColumns * (kH + kLabel);
-    frame.rgb.copyTo(sheet(cv::Rect(x, y, kW, kH)));
-    cv::putText(sheet, e.name, {x + 6, y + kH + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(235, 235, 235), 1,
-                cv::LINE_AA);
+    thumbs[i].copyTo(sheet(cv::Rect(x, y, kW, kH)));
+    cv::putText(sheet, catalog.objects[i].name, {x + 6, y + kH + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                cv::Scalar(235, 235, 235), 1, cv::LINE_AA);
   }
   io::OutputSet out;
   const std::filesystem::path path(o.out);
@@ -166,8 +245,11 @@ void add_objects_command(CLI::App& app, std::function<int()>& run) {
   CLI::App* sub = app.add_subcommand("objects", "The object catalogue: list, show, validate (drop onto the table)");
   sub->set_version_flag("--version", std::string("binpick ") + kVersion);
   sub->require_subcommand(1);
-  sub->add_option("--catalog", o->catalog, "A catalog.yaml (default: the built-in models/objects/catalog.yaml)")
-      ->check(CLI::ExistingFile);
+  sub->add_option("--catalog", o->catalog,
+                  "A catalog.yaml, or a folder holding one (default: the built-in models/objects/catalog.yaml)")
+      ->check(CLI::ExistingPath);
+  sub->add_flag("--user", o->user,
+                "Use the user object folder's catalogue ($BINPICK_USER_OBJECTS, else ~/.local/share/binpick/objects)");
   auto wrap = [&run](std::function<int()> body) {
     run = [body] {
       try {
@@ -182,6 +264,7 @@ void add_objects_command(CLI::App& app, std::function<int()>& run) {
   list->callback([wrap, o] { wrap([o] { return run_list(*o); }); });
   CLI::App* show = sub->add_subcommand("show", "Show objects in detail");
   show->add_option("names", o->names, "Object names")->required();
+  show->add_option("--out", o->out, "Folder for the thumbnails <name>_thumbnail.png (default: the working folder)");
   show->callback([wrap, o] { wrap([o] { return run_show(*o); }); });
   CLI::App* validate = sub->add_subcommand(
       "validate", "Drop objects onto the table in the simulation and check that they settle (no NaN, no ejection, "
@@ -189,6 +272,21 @@ void add_objects_command(CLI::App& app, std::function<int()>& run) {
   validate->add_option("names", o->names, "Object names (default: all)");
   validate->add_option("--time", o->max_time_s, "Seconds to settle")->check(CLI::Range(0.1, 60.0))->capture_default_str();
   validate->callback([wrap, o] { wrap([o] { return run_validate(*o); }); });
+  CLI::App* import = sub->add_subcommand(
+      "import", "Import a mesh (OBJ, STL, PLY, glTF/GLB, DAE, OFF, FBX: what assimp reads) as a user object: "
+                "scaled, z up, centred on its centre of mass, decomposed into convex parts (HACD), with its mass and "
+                "inertia, into the user object folder's catalog.yaml");
+  import->add_option("file", o->file, "The mesh file")->required();
+  import->add_option("--name", o->name, "Object name, [a-z0-9_]+ (default: from the file name)");
+  auto* units = import->add_option("--units", o->units, "File units: mm, cm or m (default m)");
+  import->add_option("--scale", o->scale, "Metres per file unit (instead of --units)")->excludes(units);
+  auto* mass = import->add_option("--mass", o->mass_kg, "Mass [kg] (default: density x volume)");
+  import->add_option("--density", o->density, "Density [kg/m^3] (default 500)")->excludes(mass);
+  import->add_option("--up", o->up, "The file's up axis: y or z (default: y for glTF/GLB/DAE, z otherwise)");
+  import->add_option("--friction", o->friction, "Sliding friction")->capture_default_str();
+  import->add_option("--out", o->out,
+                     "User object folder (default: $BINPICK_USER_OBJECTS, else ~/.local/share/binpick/objects)");
+  import->callback([wrap, o] { wrap([o] { return run_import(*o); }); });
   CLI::App* sheet = sub->add_subcommand("sheet", "Write a contact sheet: a named thumbnail of every object");
   sheet->add_option("--out", o->out, "PNG file")->required();
   sheet->callback([wrap, o] { wrap([o] { return run_sheet(*o); }); });
