@@ -85,9 +85,6 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
 }
 
 Mesh read_any(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) fail(path, "no such file");
-  if (fs::is_directory(path, ec)) fail(path, "is a folder, not a mesh file");
   Assimp::Importer importer;
   // Triangulate polygons; nothing else is changed (vertices are welded here,
   // with a tolerance, after scaling).
@@ -238,6 +235,56 @@ Decomposition decompose(const Mesh& mesh, const ImportOptions& o) {
   return d;
 }
 
+// The volume the parts cover together (overlaps counted once), from a
+// regular grid of n^3 sample points over their bounding box.
+double union_volume(const std::vector<Mesh>& parts, int n) {
+  struct Plane {
+    Eigen::Vector3d normal;
+    double offset;
+  };
+  std::vector<std::vector<Plane>> planes;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (const auto& p : parts) {
+    Eigen::Vector3d inside = Eigen::Vector3d::Zero();
+    for (const auto& v : p.vertices) {
+      inside += v;
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    inside /= double(p.vertices.size());
+    std::vector<Plane> faces;
+    for (const auto& t : p.triangles) {
+      Eigen::Vector3d nrm = (p.vertices[t[1]] - p.vertices[t[0]]).cross(p.vertices[t[2]] - p.vertices[t[0]]);
+      if (!(nrm.norm() > 0.0)) continue;
+      nrm.normalize();
+      if (nrm.dot(inside - p.vertices[t[0]]) > 0.0) nrm = -nrm;
+      faces.push_back({nrm, nrm.dot(p.vertices[t[0]])});
+    }
+    planes.push_back(std::move(faces));
+  }
+  if (parts.empty()) return 0.0;
+  const Eigen::Vector3d cell = (hi - lo) / n;
+  long inside_count = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const Eigen::Vector3d q = lo + cell.cwiseProduct(Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5));
+        for (const auto& faces : planes) {
+          bool in = true;
+          for (const auto& f : faces)
+            if (f.normal.dot(q) > f.offset) {
+              in = false;
+              break;
+            }
+          if (in) {
+            ++inside_count;
+            break;
+          }
+        }
+      }
+  return double(inside_count) * cell.prod();
+}
+
 std::string join(const std::vector<std::string>& items, const std::string& sep) {
   std::string s;
   for (std::size_t i = 0; i < items.size(); ++i) s += (i ? sep : "") + items[i];
@@ -331,6 +378,9 @@ Mesh decimated(const Mesh& mesh, int max_triangles) {
 // ------------------------------------------------------------ import
 
 ImportResult import_mesh(const std::string& path, const ImportOptions& o) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) fail(path, "no such file");
+  if (fs::is_directory(path, ec)) fail(path, "is a folder, not a mesh file");
   o.validate(path);
   ImportResult r;
   const std::string bytes = read_bytes(path);
@@ -340,7 +390,9 @@ ImportResult import_mesh(const std::string& path, const ImportOptions& o) {
   int non_finite = 0;
   for (const auto& v : raw.vertices)
     if (!v.allFinite()) ++non_finite;
-  if (non_finite > 0) fail(path, std::to_string(non_finite) + " vertices are NaN or infinite");
+  if (non_finite > 0)
+    fail(path, "NaN or infinite vertex coordinates (" + std::to_string(non_finite) + " of " +
+                   std::to_string(raw.vertices.size()) + " vertices as read)");
 
   // File units and axes -> metres, z up.
   const std::string ext = lower(fs::path(path).extension().string());
@@ -397,9 +449,10 @@ ImportResult import_mesh(const std::string& path, const ImportOptions& o) {
   if (!d.problem.empty()) r.warnings.push_back(d.problem + ": one convex part (the hull)");
   r.parts = std::move(d.parts);
   for (const auto& p : r.parts) r.parts_volume_m3 += mass_properties(p).volume_m3;
-  if (r.watertight && r.parts_volume_m3 > 1.5 * r.mesh_volume_m3) {
-    r.warnings.push_back(fmt("the convex parts fill cavities: their hulls hold %.3g cm^3, the mesh %.3g cm^3", 1e6 * r.parts_volume_m3,
-                             1e6 * r.mesh_volume_m3) +
+  r.parts_union_volume_m3 = union_volume(r.parts, 48);
+  if (r.watertight && r.parts_union_volume_m3 > 1.5 * r.mesh_volume_m3) {
+    r.warnings.push_back(fmt("the convex parts fill cavities: together they cover %.3g cm^3, the mesh holds %.3g cm^3",
+                             1e6 * r.parts_union_volume_m3, 1e6 * r.mesh_volume_m3) +
                          " (" + std::to_string(r.parts.size()) + " parts, at most " + std::to_string(o.max_parts) +
                          ")");
   }

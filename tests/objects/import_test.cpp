@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -109,7 +110,7 @@ TEST_F(Import, StlCupIsSeveralPartsWithTheGivenMass) {
   EXPECT_NEAR(r.entry.volume_m3, shapes::cup_volume(0.04, 0.005, 0.09, 0.006), 0.01 * r.entry.volume_m3);
   for (const auto& p : r.parts) EXPECT_LE(p.vertices.size(), 64u);
   // The cavity stays open: the parts' hulls do not fill it.
-  EXPECT_LT(r.parts_volume_m3, 1.5 * r.mesh_volume_m3);
+  EXPECT_LT(r.parts_union_volume_m3, 1.5 * r.mesh_volume_m3);
 }
 
 TEST_F(Import, PlyLShapeIsAtLeastTwoParts) {
@@ -133,3 +134,173 @@ TEST_F(Import, GltfNodeTransformAndYUp) {
 }
 
 }  // namespace
+
+namespace {
+
+// A UV sphere: `rings` x `segments` quads.
+shapes::Mesh sphere(double radius, int rings, int segments) {
+  shapes::Mesh m;
+  for (int i = 0; i <= rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const double th = M_PI * i / rings, ph = 2 * M_PI * j / segments;
+      m.vertices.emplace_back(radius * std::sin(th) * std::cos(ph), radius * std::sin(th) * std::sin(ph),
+                              radius * std::cos(th));
+    }
+  auto id = [&](int i, int j) { return i * segments + (j % segments); };
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      m.triangles.emplace_back(id(i, j), id(i + 1, j), id(i + 1, j + 1));
+      m.triangles.emplace_back(id(i, j), id(i + 1, j + 1), id(i, j + 1));
+    }
+  return bo::cleaned(m, 1e-12);
+}
+
+std::map<std::string, std::string> folder_bytes(const fs::path& root) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(root))
+    if (e.is_regular_file()) out[fs::relative(e.path(), root).string()] = slurp(e.path());
+  return out;
+}
+
+}  // namespace
+
+TEST_F(Import, AMeshAboveTheBudgetIsSimplifiedAndKeepsItsMass) {
+  const shapes::Mesh ball = sphere(0.05, 120, 180);  // ~43,000 triangles
+  ASSERT_GT(ball.triangles.size(), 40000u);
+  const std::string file = write("ball.stl", shapes::stl_binary(ball));
+  const auto t0 = std::chrono::steady_clock::now();
+  const bo::ImportResult r = bo::import_mesh(file, bo::ImportOptions());
+  std::printf("ball.stl (%zu triangles): imported in %.0f ms\n", ball.triangles.size(),
+              1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  EXPECT_LE(r.visual.triangles.size(), 20000u);
+  EXPECT_GT(r.visual.triangles.size(), 10000u);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings[0].find("simplified"), std::string::npos) << r.warnings[0];
+  const double volume = 4.0 / 3.0 * M_PI * 0.05 * 0.05 * 0.05;
+  EXPECT_NEAR(r.entry.mass_kg, 500 * volume, 0.01 * 500 * volume);  // from the full mesh
+  EXPECT_NEAR(r.entry.dimensions_m.maxCoeff(), 0.1, 0.002);
+  EXPECT_LE(r.parts.size(), 16u);
+}
+
+TEST_F(Import, DecimationStopsAtTheBudget) {
+  const shapes::Mesh ball = sphere(0.05, 60, 90);
+  const bo::Mesh small = bo::decimated(ball, 1000);
+  EXPECT_LE(small.triangles.size(), 1000u);
+  EXPECT_GT(small.triangles.size(), 300u);
+  EXPECT_EQ(bo::decimated(ball, 1000000).triangles.size(), ball.triangles.size());
+  EXPECT_NEAR(bo::mass_properties(small).volume_m3, bo::mass_properties(ball).volume_m3,
+              0.1 * bo::mass_properties(ball).volume_m3);
+}
+
+TEST_F(Import, AnOpenMeshIsAWarningAndItsHullGivesTheVolume) {
+  shapes::Mesh open = shapes::box({0.05, 0.05, 0.05});
+  open.triangles.erase(open.triangles.begin() + 2, open.triangles.begin() + 4);  // the top face
+  const bo::ImportResult r = bo::import_mesh(write("open.obj", shapes::obj(open)), bo::ImportOptions());
+  EXPECT_FALSE(r.watertight);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("not watertight"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.entry.note.find("not watertight"), std::string::npos);
+  EXPECT_NEAR(r.entry.volume_m3, 0.05 * 0.05 * 0.05, 1e-9);
+}
+
+TEST_F(Import, APartCapThatFillsTheCupIsAWarning) {
+  const std::string file = write("cup.obj", shapes::obj(shapes::cup(0.04, 0.005, 0.09, 0.006)));
+  bo::ImportOptions o;
+  o.max_parts = 1;
+  const bo::ImportResult r = bo::import_mesh(file, o);
+  ASSERT_EQ(r.parts.size(), 1u);
+  EXPECT_GT(r.parts_union_volume_m3, 1.5 * r.mesh_volume_m3);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("fill cavities"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("1 parts"), std::string::npos) << r.warnings[0];
+}
+
+TEST_F(Import, UnitsAndUpAxis) {
+  // Millimetres.
+  bo::ImportOptions mm;
+  mm.scale = 0.001;
+  const bo::ImportResult a = bo::import_mesh(write("mm.obj", shapes::obj(shapes::box({60, 40, 30}))), mm);
+  EXPECT_NEAR(a.entry.dimensions_m.x(), 0.06, 1e-6);
+  EXPECT_NEAR(a.entry.dimensions_m.y(), 0.04, 1e-6);
+  EXPECT_NEAR(a.entry.dimensions_m.z(), 0.03, 1e-6);
+  // A y-up OBJ: 1 cm tall along y ends 1 cm tall along z.
+  const std::string yup = write("yup.obj", shapes::obj(shapes::box({0.05, 0.01, 0.03})));
+  bo::ImportOptions y;
+  y.up = bo::UpAxis::kY;
+  const bo::ImportResult b = bo::import_mesh(yup, y);
+  EXPECT_NEAR(b.entry.dimensions_m.z(), 0.01, 1e-6);
+  EXPECT_NEAR(b.entry.dimensions_m.y(), 0.03, 1e-6);
+  EXPECT_NEAR(bo::import_mesh(yup, bo::ImportOptions()).entry.dimensions_m.z(), 0.03, 1e-6);
+}
+
+TEST_F(Import, ReimportGivesTheSameBytesAndReplacesTheEntry) {
+  const std::string cup = write("cup.stl", shapes::stl_binary(shapes::cup(0.04, 0.005, 0.09, 0.006)));
+  const std::string box = write("box.obj", shapes::obj(shapes::box({0.05, 0.04, 0.03})));
+  bo::write_user_object(path("u"), bo::import_mesh(cup, bo::ImportOptions()));
+  bo::write_user_object(path("u"), bo::import_mesh(box, bo::ImportOptions()));
+  const auto first = folder_bytes(path("u"));
+  bo::write_user_object(path("u"), bo::import_mesh(cup, bo::ImportOptions()));
+  EXPECT_EQ(folder_bytes(path("u")), first);
+  bo::write_user_object(path("v"), bo::import_mesh(cup, bo::ImportOptions()));
+  bo::write_user_object(path("v"), bo::import_mesh(box, bo::ImportOptions()));
+  EXPECT_EQ(folder_bytes(path("v")), first);
+  const bo::Catalog cat = bo::read_catalog(path("u/catalog.yaml"));
+  ASSERT_EQ(cat.objects.size(), 2u);
+  EXPECT_EQ(cat.objects[0].name, "box");
+  EXPECT_EQ(cat.objects[1].name, "cup");
+  // A new mass replaces the entry; fewer parts leave no stale part files.
+  bo::ImportOptions one;
+  one.max_parts = 1;
+  one.mass_kg = 0.2;
+  bo::write_user_object(path("u"), bo::import_mesh(cup, one));
+  const bo::Catalog again = bo::read_catalog(path("u/catalog.yaml"));
+  ASSERT_EQ(again.objects.size(), 2u);
+  EXPECT_DOUBLE_EQ(again.find("cup")->mass_kg, 0.2);
+  EXPECT_FALSE(fs::exists(path("u/cup/collision_01.obj")));
+  for (const auto& e : fs::directory_iterator(path("u")))
+    EXPECT_EQ(e.path().filename().string().find("binpick"), std::string::npos) << e.path();
+}
+
+TEST_F(Import, BadMeshesAreErrorsNamingTheFile) {
+  auto error_of = [&](const std::string& name, const std::string& bytes, const bo::ImportOptions& o = {}) {
+    const std::string file = write(name, bytes);
+    try {
+      bo::import_mesh(file, o);
+    } catch (const bo::ImportError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(file), std::string::npos) << what;
+      return what;
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of("empty.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n").find("empty mesh"), std::string::npos);
+  EXPECT_NE(error_of("flat.obj", "v 0 0 0\nv 0.01 0 0\nv 0.02 0 0\nf 1 2 3\n").find("degenerate"), std::string::npos);
+  shapes::Mesh nan = shapes::box({0.05, 0.05, 0.05});
+  nan.vertices[3].x() = std::nan("");
+  EXPECT_NE(error_of("nan.stl", shapes::stl_binary(nan)).find("NaN or infinite"), std::string::npos);
+  EXPECT_NE(error_of("big.obj", shapes::obj(shapes::box({1.2, 0.1, 0.1}))).find("too large"), std::string::npos);
+  EXPECT_NE(error_of("tiny.obj", shapes::obj(shapes::box({0.004, 0.003, 0.002}))).find("too small"),
+            std::string::npos);
+  EXPECT_NE(error_of("junk.stl", "not a mesh at all\x01\x02").find("cannot read"), std::string::npos);
+  bo::ImportOptions negative;
+  negative.mass_kg = -1.0;
+  EXPECT_NE(error_of("box.obj", shapes::obj(shapes::box({0.05, 0.05, 0.05})), negative).find("mass"),
+            std::string::npos);
+}
+
+TEST_F(Import, TheBuiltInSetIsReadOnly) {
+  const bo::ImportResult r = bo::import_mesh(write("box.obj", shapes::obj(shapes::box({0.05, 0.04, 0.03}))), {});
+  // A folder whose catalogue holds built-in categories is refused.
+  fs::create_directories(path("builtin"));
+  std::ofstream(path("builtin/catalog.yaml"))
+      << "objects:\n  - name: mug\n    category: household\n    dimensions_m: [0.1, 0.1, 0.1]\n    mass_kg: 0.3\n"
+         "    volume_m3: 0.0002\n    inertia_kg_m2: [1e-4, 1e-4, 1e-4, 0, 0, 0]\n"
+         "    files: {visual: mug/visual.obj, collision: [mug/collision_00.obj]}\n";
+  const auto before = folder_bytes(path("builtin"));
+  EXPECT_THROW(bo::write_user_object(path("builtin"), r), bo::ImportError);
+  EXPECT_EQ(folder_bytes(path("builtin")), before);
+  // So is one named read-only, even without a catalogue.
+  fs::create_directories(path("ro"));
+  EXPECT_THROW(bo::write_user_object(path("ro"), r, {path("ro")}), bo::ImportError);
+  EXPECT_TRUE(fs::is_empty(path("ro")));
+}

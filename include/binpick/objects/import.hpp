@@ -32,7 +32,7 @@ struct ImportOptions {
   double friction = 0.8;
   std::string stands_for;            ///< empty: "imported from <file name>"
   int max_visual_triangles = 20000;  ///< visual mesh budget (vertex clustering above it)
-  int max_hacd_triangles = 2000;     ///< the decomposition's input budget
+  int max_hacd_triangles = 1000;     ///< the decomposition's input budget (HACD's time grows ~quadratically)
   int max_parts = 16;                ///< convex collision parts at most
   int max_hull_vertices = 64;        ///< vertices per part hull at most
   double hacd_concavity = 0.03;      ///< HACD's concavity limit, as a fraction of the bounding-box diagonal
@@ -52,7 +52,8 @@ struct ImportResult {
   int source_triangles = 0;    ///< as read, all meshes merged
   bool watertight = false;
   double mesh_volume_m3 = 0;   ///< of the closed mesh (0 when not watertight)
-  double parts_volume_m3 = 0;  ///< sum of the part hulls' volumes
+  double parts_volume_m3 = 0;  ///< sum of the part hulls' volumes (overlaps counted twice)
+  double parts_union_volume_m3 = 0;  ///< the volume the parts cover together (sampled on a 48^3 grid)
 };
 
 /// Imports `path`. Throws ImportError (the file and the problem) for an
