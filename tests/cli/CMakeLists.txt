@@ -1,7 +1,9 @@
 # End-to-end tests of the binpick executable: exit codes, messages, files.
 add_executable(cli_tests cli_test.cpp)
-target_link_libraries(cli_tests PRIVATE binpick::io binpick::synthetic opencv_imgcodecs
+target_link_libraries(cli_tests PRIVATE binpick::io binpick::synthetic binpick::objects opencv_imgcodecs
                       GTest::gtest GTest::gtest_main binpick_warnings)
-target_compile_definitions(cli_tests PRIVATE BINPICK_EXE="$<TARGET_FILE:binpick>")
+target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(cli_tests PRIVATE BINPICK_EXE="$<TARGET_FILE:binpick>"
+                           BINPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests binpick)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;cli")

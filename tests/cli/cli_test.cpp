@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -14,7 +16,9 @@
 
 #include "binpick/io/camera_io.hpp"
 #include "binpick/io/depth_io.hpp"
+#include "binpick/objects/catalog.hpp"
 #include "binpick/sim/synthetic_scene.hpp"
+#include "objects/test_meshes.hpp"
 
 namespace fs = std::filesystem;
 
@@ -261,12 +265,17 @@ TEST_F(Cli, ObjectsListShowValidate) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("50 objects"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("hand_drill"), std::string::npos);
-  r = run("objects show mug");
+  r = run("objects show mug --out " + path("thumbs"));
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("parts"), std::string::npos);
-  r = run("objects show no_such_thing");
+  EXPECT_NE(r.out.find("thumbnail  " + path("thumbs") + "/mug_thumbnail.png"), std::string::npos) << r.out;
+  const cv::Mat thumb = cv::imread(path("thumbs/mug_thumbnail.png"));
+  EXPECT_EQ(thumb.cols, 320);
+  EXPECT_EQ(thumb.rows, 240);
+  r = run("objects show mug no_such_thing --out " + path("none"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("no_such_thing"), std::string::npos);
+  EXPECT_FALSE(fs::exists(path("none")));
   r = run("objects validate mug baseball");
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("2 settled, 0 failed"), std::string::npos) << r.out;
@@ -281,6 +290,134 @@ TEST_F(Cli, ObjectsContactSheet) {
   const cv::Mat sheet = cv::imread(path("sheet.png"));
   EXPECT_EQ(sheet.cols, 10 * 256);
   EXPECT_EQ(sheet.rows, 5 * (192 + 22));
+}
+
+// ---------------------------------------------------------------- objects import
+
+namespace shapes = binpick::test_meshes;
+
+std::map<std::string, std::string> folder_bytes(const fs::path& root) {
+  std::map<std::string, std::string> out;
+  if (!fs::exists(root)) return out;
+  for (const auto& e : fs::recursive_directory_iterator(root))
+    if (e.is_regular_file()) out[fs::relative(e.path(), root).string()] = slurp(e.path());
+  return out;
+}
+
+TEST_F(Cli, ImportListShowValidateAUserObject) {
+  write("cup.stl", shapes::stl_ascii(shapes::cup(0.04, 0.005, 0.09, 0.006)));
+  Outcome r = run("objects import " + path("cup.stl") + " --name my_cup --mass 0.25 --out " + path("user"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("imported my_cup"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(path("user/my_cup/visual.obj")));
+  EXPECT_TRUE(fs::exists(path("user/my_cup/collision_00.obj")));
+  const auto cat = binpick::objects::read_catalog(path("user/catalog.yaml"));
+  ASSERT_EQ(cat.objects.size(), 1u);
+  EXPECT_EQ(cat.objects[0].category, "user");
+  EXPECT_DOUBLE_EQ(cat.objects[0].mass_kg, 0.25);
+  EXPECT_GE(cat.objects[0].parts(), 3);
+  // --catalog takes the folder or its catalog.yaml; --user the default folder.
+  r = run("objects list --catalog " + path("user"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("my_cup"), std::string::npos);
+  EXPECT_NE(r.out.find("1 objects"), std::string::npos);
+  ::setenv("BINPICK_USER_OBJECTS", path("user").c_str(), 1);
+  r = run("objects show --user my_cup --out " + path("thumbs"));
+  ::unsetenv("BINPICK_USER_OBJECTS");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("source     sha256 " + cat.objects[0].source_sha256), std::string::npos) << r.out;
+  EXPECT_EQ(cv::imread(path("thumbs/my_cup_thumbnail.png")).cols, 320);
+  r = run("objects validate my_cup --catalog " + path("user/catalog.yaml"));
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("1 settled, 0 failed"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, ImportDefaultsToTheUserFolderAndReimportsToTheSameBytes) {
+  write("ell.obj", shapes::obj(shapes::l_shape(0.12, 0.08, 0.03, 0.04)));
+  write("box.ply", shapes::ply_ascii(shapes::box({0.05, 0.04, 0.03})));
+  ::setenv("BINPICK_USER_OBJECTS", path("user").c_str(), 1);
+  const int a = run("objects import " + path("ell.obj")).code;
+  const int b = run("objects import " + path("box.ply") + " --density 700").code;
+  const auto first = folder_bytes(path("user"));
+  const int c = run("objects import " + path("ell.obj")).code;
+  ::unsetenv("BINPICK_USER_OBJECTS");
+  EXPECT_EQ(a, 0);
+  EXPECT_EQ(b, 0);
+  EXPECT_EQ(c, 0);
+  EXPECT_EQ(first.size(), 1u + 1u + 2u + 1u + 1u) << "catalog, ell visual + 2 parts, box visual + 1 part";
+  EXPECT_EQ(folder_bytes(path("user")), first);
+}
+
+TEST_F(Cli, ImportAppliesUnitsAndTheUpAxis) {
+  write("mm.stl", shapes::stl_binary(shapes::box({60, 40, 30})));
+  ASSERT_EQ(run("objects import " + path("mm.stl") + " --units mm --out " + path("user")).code, 0);
+  write("yup.obj", shapes::obj(shapes::z_to_y_up(shapes::box({0.05, 0.04, 0.01}))));
+  ASSERT_EQ(run("objects import " + path("yup.obj") + " --up y --out " + path("user")).code, 0);
+  write("cm.obj", shapes::obj(shapes::box({5, 4, 3})));
+  ASSERT_EQ(run("objects import " + path("cm.obj") + " --scale 0.01 --out " + path("user")).code, 0);
+  const auto cat = binpick::objects::read_catalog(path("user/catalog.yaml"));
+  ASSERT_EQ(cat.objects.size(), 3u);
+  EXPECT_NEAR(cat.find("mm")->dimensions_m.x(), 0.06, 1e-6);
+  EXPECT_NEAR(cat.find("mm")->dimensions_m.z(), 0.03, 1e-6);
+  EXPECT_NEAR(cat.find("yup")->dimensions_m.y(), 0.04, 1e-6);
+  EXPECT_NEAR(cat.find("yup")->dimensions_m.z(), 0.01, 1e-6);
+  EXPECT_NEAR(cat.find("cm")->dimensions_m.y(), 0.04, 1e-6);
+}
+
+TEST_F(Cli, ImportRejectsBadMeshesAndOptionsAndWritesNothing) {
+  // A user folder that already holds an object: it must come out unchanged.
+  write("good.obj", shapes::obj(shapes::box({0.05, 0.04, 0.03})));
+  ASSERT_EQ(run("objects import " + path("good.obj") + " --out " + path("user")).code, 0);
+  const auto before = folder_bytes(path("user"));
+  shapes::Mesh nan = shapes::box({0.05, 0.05, 0.05});
+  nan.vertices[2].y() = std::numeric_limits<double>::infinity();
+  write("nan.stl", shapes::stl_binary(nan));
+  write("empty.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n"));
+  write("flat.obj", std::string("v 0 0 0\nv 0.01 0 0\nv 0.02 0 0\nf 1 2 3\nf 3 2 1\n"));
+  write("big.obj", shapes::obj(shapes::box({1.5, 0.2, 0.2})));
+  write("tiny.ply", shapes::ply_ascii(shapes::box({0.004, 0.004, 0.004})));
+  write("corrupt.stl", std::string("solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0\n"));
+  write("junk.glb", std::string("glTF\x02\x00\x00\x00garbage"));
+  const std::string out = " --out " + path("user");
+  struct Case {
+    std::string args, file, problem;
+  };
+  const std::vector<Case> cases = {
+      {path("nan.stl"), "nan.stl", "NaN or infinite"},
+      {path("empty.obj"), "empty.obj", "empty mesh"},
+      {path("flat.obj"), "flat.obj", "degenerate"},
+      {path("big.obj"), "big.obj", "too large"},
+      {path("tiny.ply"), "tiny.ply", "too small"},
+      {path("corrupt.stl"), "corrupt.stl", "cannot read"},
+      {path("junk.glb"), "junk.glb", "cannot read"},
+      {path("missing.obj"), "missing.obj", "no such file"},
+      {path("good.obj") + " --mass -0.5", "good.obj", "mass"},
+      {path("good.obj") + " --density 0", "good.obj", "density"},
+      {path("good.obj") + " --scale -1", "good.obj", "scale"},
+      {path("good.obj") + " --units ft", "good.obj", "--units 'ft'"},
+      {path("good.obj") + " --up x", "good.obj", "--up 'x'"},
+      {path("good.obj") + " --name Bad-Name", "good.obj", "[a-z0-9_]+"},
+      {path("good.obj") + " --units mm --scale 0.001", "", "excludes"},
+      {path("good.obj") + " --mass 1 --density 500", "", "excludes"},
+  };
+  for (const auto& c : cases) {
+    const Outcome r = run("objects import " + c.args + out);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.file), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find(c.problem), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_EQ(folder_bytes(path("user")), before) << c.args;
+  }
+}
+
+TEST_F(Cli, ImportRefusesTheBuiltInSet) {
+  write("box.obj", shapes::obj(shapes::box({0.05, 0.04, 0.03})));
+  const std::string builtin = std::string(BINPICK_SOURCE_DIR) + "/models/objects";
+  const std::string catalog = slurp(builtin + "/catalog.yaml");
+  const Outcome r = run("objects import " + path("box.obj") + " --out " + builtin);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("read-only"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(builtin + "/box"));
+  EXPECT_EQ(slurp(builtin + "/catalog.yaml"), catalog);
 }
 
 }  // namespace
