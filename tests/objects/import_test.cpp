@@ -168,8 +168,13 @@ TEST_F(Import, AMeshAboveTheBudgetIsSimplifiedAndKeepsItsMass) {
   const shapes::Mesh ball = sphere(0.05, 120, 180);  // ~43,000 triangles
   ASSERT_GT(ball.triangles.size(), 40000u);
   const std::string file = write("ball.stl", shapes::stl_binary(ball));
+  // A coarser decomposition input than the default 1,000 triangles keeps the
+  // test fast (with the default it takes about 2.2 s); the visual budget is
+  // the default.
+  bo::ImportOptions o;
+  o.max_hacd_triangles = 400;
   const auto t0 = std::chrono::steady_clock::now();
-  const bo::ImportResult r = bo::import_mesh(file, bo::ImportOptions());
+  const bo::ImportResult r = bo::import_mesh(file, o);
   std::printf("ball.stl (%zu triangles): imported in %.0f ms\n", ball.triangles.size(),
               1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   EXPECT_LE(r.visual.triangles.size(), 20000u);
