@@ -432,7 +432,11 @@ ImportResult import_mesh(const std::string& path, const ImportOptions& o) {
             : "not watertight (" + std::to_string(report.boundary_edges) + " open and " +
                   std::to_string(report.non_manifold_edges) +
                   " non-manifold edges): volume and inertia from its convex hull");
-    mp = mass_properties(convex_hull(mesh.vertices));
+    try {
+      mp = mass_properties(convex_hull(mesh.vertices));
+    } catch (const std::invalid_argument&) {
+      fail(path, "flat mesh: all vertices lie in one plane, so it has no volume");
+    }
   } else {
     r.mesh_volume_m3 = mp.volume_m3;
   }

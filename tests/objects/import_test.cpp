@@ -287,6 +287,8 @@ TEST_F(Import, BadMeshesAreErrorsNamingTheFile) {
   EXPECT_NE(error_of("tiny.obj", shapes::obj(shapes::box({0.004, 0.003, 0.002}))).find("too small"),
             std::string::npos);
   EXPECT_NE(error_of("junk.stl", "not a mesh at all\x01\x02").find("cannot read"), std::string::npos);
+  EXPECT_NE(error_of("sheet.obj", "v 0 0 0\nv 0.05 0 0\nv 0.05 0.05 0\nv 0 0.05 0\nf 1 2 3 4\n").find("flat mesh"),
+            std::string::npos);
   bo::ImportOptions negative;
   negative.mass_kg = -1.0;
   EXPECT_NE(error_of("box.obj", shapes::obj(shapes::box({0.05, 0.05, 0.05})), negative).find("mass"),
