@@ -62,11 +62,20 @@ target_link_libraries(binpick_io
   PUBLIC binpick::core nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp opencv_imgcodecs binpick_warnings)
 
+# binpick::experiments — experiment files and the runner that plays them in
+# the simulated cell on every core (binpick::trial's loop over binpick::sim).
+add_library(binpick_experiments trial/experiment.cpp)
+add_library(binpick::experiments ALIAS binpick_experiments)
+target_include_directories(binpick_experiments PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(binpick_experiments PUBLIC binpick::trial binpick::sim binpick::io
+                      PRIVATE yaml-cpp opencv_core binpick_warnings)
+
 # The binpick command line.
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
-add_executable(binpick cli/main.cpp cli/plan_command.cpp cli/render_command.cpp cli/objects_command.cpp)
+add_executable(binpick cli/main.cpp cli/plan_command.cpp cli/render_command.cpp cli/objects_command.cpp cli/trial_command.cpp)
 add_dependencies(binpick binpick_version_header)
 target_include_directories(binpick PRIVATE ${BINPICK_GENERATED_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(binpick PRIVATE binpick::core binpick::io binpick::synthetic binpick::sim binpick::objects
+                      binpick::experiments opencv_videoio
                       CLI11::CLI11 spdlog::spdlog opencv_imgcodecs binpick_warnings)

@@ -28,8 +28,8 @@ binpick_add_test(io_tests
   LIBS binpick::io binpick::synthetic opencv_imgcodecs)
 
 binpick_add_test(sim_tests
-  SOURCES sim/renderer_test.cpp sim/cell_test.cpp sim/arm_test.cpp sim/settle_test.cpp
-  LIBS binpick::sim opencv_imgproc)
+  SOURCES sim/renderer_test.cpp sim/cell_test.cpp sim/arm_test.cpp sim/settle_test.cpp sim/trial_test.cpp
+  LIBS binpick::sim binpick::experiments opencv_imgproc)
 
 add_subdirectory(cli)
 add_subdirectory(robot)

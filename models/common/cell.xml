@@ -21,15 +21,18 @@
     <camera name="kinect" pos="0.45 0 1.3" xyaxes="0 -1 0 1 0 0" fovy="49.134342641"/>
     <!-- A view from the side for pictures and videos (not a sensor). -->
     <camera name="overview" pos="1.25 -0.85 0.75" xyaxes="0.73 0.68 0 -0.28 0.3 0.91" fovy="45"/>
-    <!-- Drop box for picked objects: reachable, outside the task-space. -->
-    <body name="drop_box" pos="0.15 0.45 -0.2">
-      <geom name="drop_floor" type="box" pos="0 0 -0.005" size="0.12 0.1 0.005" material="drop_box"/>
-      <geom name="drop_wall_x0" type="box" pos="-0.115 0 0.06" size="0.005 0.1 0.06" material="drop_box"/>
-      <geom name="drop_wall_x1" type="box" pos="0.115 0 0.06" size="0.005 0.1 0.06" material="drop_box"/>
-      <geom name="drop_wall_y0" type="box" pos="0 -0.095 0.06" size="0.12 0.005 0.06" material="drop_box"/>
-      <geom name="drop_wall_y1" type="box" pos="0 0.095 0.06" size="0.12 0.005 0.06" material="drop_box"/>
-      <geom name="drop_stand" type="box" pos="0 0 -0.28" size="0.1 0.08 0.27" material="pedestal"/>
-      <site name="drop_zone" type="box" pos="0 0 0.06" size="0.11 0.09 0.06" rgba="0 0 0 0"/>
+    <!-- Drop box for picked objects: reachable, outside the task-space and
+         clear of the table (which reaches y = 0.45); 0.30 x 0.24 m inside, so
+         a 30 cm foil roll lands in it; the floor is 5 cm thick so that a
+         falling object does not pass through it in one time step. -->
+    <body name="drop_box" pos="0.15 0.63 -0.2">
+      <geom name="drop_floor" type="box" pos="0 0 -0.025" size="0.16 0.13 0.025" material="drop_box"/>
+      <geom name="drop_wall_x0" type="box" pos="-0.155 0 0.06" size="0.005 0.13 0.06" material="drop_box"/>
+      <geom name="drop_wall_x1" type="box" pos="0.155 0 0.06" size="0.005 0.13 0.06" material="drop_box"/>
+      <geom name="drop_wall_y0" type="box" pos="0 -0.125 0.06" size="0.16 0.005 0.06" material="drop_box"/>
+      <geom name="drop_wall_y1" type="box" pos="0 0.125 0.06" size="0.16 0.005 0.06" material="drop_box"/>
+      <geom name="drop_stand" type="box" pos="0 0 -0.3" size="0.12 0.1 0.25" material="pedestal"/>
+      <site name="drop_zone" type="box" pos="0 0 0.06" size="0.15 0.12 0.06" rgba="0 0 0 0"/>
     </body>
   </worldbody>
 </mujoco>

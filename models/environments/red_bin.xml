@@ -1,4 +1,4 @@
-<!-- A red tote: inner floor 0.35 m (x) by 0.50 m (y), walls 0.15 m high and
+<!-- A red tote: inner floor 0.40 m (x) by 0.60 m (y) (a 600 x 400 mm tote), walls 0.15 m high and
      1 cm thick, inner floor top at z = 0, centred at (0.45, 0). The site
      task_space marks the inner floor: the region the grasp core plans in. -->
 <mujoco>
@@ -8,13 +8,13 @@
   </asset>
   <worldbody>
     <body name="bin" pos="0.45 0 0">
-      <geom name="bin_floor" type="box" pos="0 0 -0.005" size="0.185 0.26 0.005" material="bin_red"/>
-      <geom name="bin_wall_near" type="box" pos="-0.18 0 0.075" size="0.005 0.26 0.075" material="bin_red"/>
-      <geom name="bin_wall_far" type="box" pos="0.18 0 0.075" size="0.005 0.26 0.075" material="bin_red"/>
-      <geom name="bin_wall_left" type="box" pos="0 0.255 0.075" size="0.175 0.005 0.075" material="bin_red"/>
-      <geom name="bin_wall_right" type="box" pos="0 -0.255 0.075" size="0.175 0.005 0.075" material="bin_red"/>
-      <geom name="bin_stand" type="box" pos="0 0 -0.38" size="0.17 0.24 0.37" material="stand"/>
-      <site name="task_space" type="box" pos="0 0 0" size="0.175 0.25 0.0005" rgba="0 0 0 0"/>
+      <geom name="bin_floor" type="box" pos="0 0 -0.025" size="0.21 0.31 0.025" material="bin_red"/>
+      <geom name="bin_wall_near" type="box" pos="-0.205 0 0.075" size="0.005 0.31 0.075" material="bin_red"/>
+      <geom name="bin_wall_far" type="box" pos="0.205 0 0.075" size="0.005 0.31 0.075" material="bin_red"/>
+      <geom name="bin_wall_left" type="box" pos="0 0.305 0.075" size="0.2 0.005 0.075" material="bin_red"/>
+      <geom name="bin_wall_right" type="box" pos="0 -0.305 0.075" size="0.2 0.005 0.075" material="bin_red"/>
+      <geom name="bin_stand" type="box" pos="0 0 -0.4" size="0.19 0.28 0.35" material="stand"/>
+      <site name="task_space" type="box" pos="0 0 0" size="0.2 0.3 0.0005" rgba="0 0 0 0"/>
     </body>
   </worldbody>
 </mujoco>

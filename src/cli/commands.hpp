@@ -21,6 +21,10 @@ void add_plan_command(CLI::App& app, const std::string& command, std::function<i
 void add_render_command(CLI::App& app, const std::string& command, std::function<int()>& run);
 /// Adds `binpick objects list|show|validate`; sets `run` to its action.
 void add_objects_command(CLI::App& app, std::function<int()>& run);
+/// Adds `binpick trial` and `binpick reproduce`; sets `run` to the action.
+void add_trial_commands(CLI::App& app, const std::string& command, std::function<int()>& run);
+/// Adds `binpick objects try` under `objects`; sets `run` to its action.
+void add_objects_try_command(CLI::App& objects_app, const std::string& command, std::function<int()>& run);
 /// Adds `binpick scene`; sets `run` to its action.
 void add_scene_command(CLI::App& app, std::function<int()>& run);
 

@@ -45,6 +45,8 @@ int main(int argc, char** argv) {
   add_scene_command(app, run);
   add_render_command(app, command_line(argc, argv), run);
   add_objects_command(app, run);
+  add_objects_try_command(*app.get_subcommand("objects"), command_line(argc, argv), run);
+  add_trial_commands(app, command_line(argc, argv), run);
 
   try {
     app.parse(argc, argv);

@@ -16,6 +16,7 @@ struct Footprint {
   double radius = 0.0;     ///< bounding sphere about the COM [m]
   double radius_xy = 0.0;  ///< in the natural pose, about the vertical through the COM [m]
   double lowest_z = 0.0;   ///< lowest point below the COM in the natural pose [m] (negative)
+  Eigen::Vector2d lo = Eigen::Vector2d::Zero(), hi = Eigen::Vector2d::Zero();  ///< x, y bounds about the COM [m]
 };
 
 Footprint footprint(const objects::Catalog& catalog, const objects::CatalogEntry& e) {
@@ -26,6 +27,8 @@ Footprint footprint(const objects::Catalog& catalog, const objects::CatalogEntry
       f.radius = std::max(f.radius, v.norm());
       f.radius_xy = std::max(f.radius_xy, v.head<2>().norm());
       f.lowest_z = std::min(f.lowest_z, v.z());
+      f.lo = f.lo.cwiseMin(v.head<2>());
+      f.hi = f.hi.cwiseMax(v.head<2>());
     }
   }
   return f;
@@ -40,11 +43,9 @@ Eigen::Quaterniond random_rotation(detail::Rng& rng) {
 
 Eigen::Quaterniond yaw(double angle) { return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())); }
 
-// The task-space of an environment, as its scene file has it (centre (0.45,
-// 0), the bin's inner floor 0.35 x 0.5 m, the table's area 0.4 x 0.6 m).
-Eigen::Vector2d half_extent(const std::string& environment) {
-  return environment == "bin" ? Eigen::Vector2d(0.175, 0.25) : Eigen::Vector2d(0.2, 0.3);
-}
+// The task-space of both environments, as their files have it: centred at
+// (0.45, 0), 0.4 x 0.6 m (the bin's inner floor, the table's area).
+Eigen::Vector2d half_extent(const std::string&) { return Eigen::Vector2d(0.2, 0.3); }
 const Eigen::Vector2d kCentre(0.45, 0.0);
 
 struct Placed {
@@ -56,37 +57,73 @@ struct Placed {
 // from each other, held still.
 Eigen::Vector3d parking(std::size_t i) { return Eigen::Vector3d(4.0 + 0.8 * static_cast<double>(i), 4.0, 1.0); }
 
-// Separated: natural pose, random yaw, apart by most of their footprints (so
-// that now and then two touch), as in the paper's "placed separately in random
-// pose, even sometimes in overlapping situations".
+// A footprint rectangle in the plane: centre, unit axes, half extents.
+struct Rect {
+  Eigen::Vector2d c, u, v;
+  double hu = 0, hv = 0;
+};
+Rect footprint_rect(const Footprint& f, const Eigen::Vector2d& com, double yaw_rad, double scale) {
+  Rect r;
+  r.u = Eigen::Vector2d(std::cos(yaw_rad), std::sin(yaw_rad));
+  r.v = Eigen::Vector2d(-r.u.y(), r.u.x());
+  const Eigen::Vector2d mid = 0.5 * (f.lo + f.hi), half = 0.5 * (f.hi - f.lo);
+  r.c = com + mid.x() * r.u + mid.y() * r.v;
+  r.hu = scale * half.x() + 0.002;
+  r.hv = scale * half.y() + 0.002;
+  return r;
+}
+// Separating-axis test for two rectangles.
+bool overlap(const Rect& a, const Rect& b) {
+  const Eigen::Vector2d d = b.c - a.c;
+  for (const Eigen::Vector2d& axis : {a.u, a.v, b.u, b.v}) {
+    const double ra = a.hu * std::abs(a.u.dot(axis)) + a.hv * std::abs(a.v.dot(axis));
+    const double rb = b.hu * std::abs(b.u.dot(axis)) + b.hv * std::abs(b.v.dot(axis));
+    if (std::abs(d.dot(axis)) > ra + rb) return false;
+  }
+  return true;
+}
+bool inside(const Rect& r, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  for (int su = -1; su <= 1; su += 2)
+    for (int sv = -1; sv <= 1; sv += 2) {
+      const Eigen::Vector2d p = r.c + su * r.hu * r.u + sv * r.hv * r.v;
+      if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) return false;
+    }
+  return true;
+}
+
+// Separated: natural pose, random yaw, footprints apart; when they do not
+// all fit, the footprints are shrunk in 4% steps (to 80%), so that in a full
+// task-space objects touch now and then, as in the paper's "placed separately
+// in random pose, even sometimes in overlapping situations".
 void place_separated(std::vector<ObjectPlacement>& objs, const std::vector<Footprint>& fp, const Eigen::Vector2d& half,
                      detail::Rng& rng) {
-  // Circumscribed circles apart (so nothing starts inside anything), and
-  // closer in 5% steps when they do not all fit.
-  double spacing = 1.0;
-  for (int round = 0; round < 8; ++round, spacing *= 0.95) {
-    std::vector<Eigen::Vector2d> xy;
-    bool ok = true;
-    for (std::size_t i = 0; i < objs.size() && ok; ++i) {
-      const double r = fp[i].radius_xy;
-      const Eigen::Vector2d inset = (half - Eigen::Vector2d::Constant(r + 0.005)).cwiseMax(0.1 * half);
-      bool found = false;
-      for (int tries = 0; tries < 300 && !found; ++tries) {
-        const Eigen::Vector2d c(kCentre.x() + rng.uniform(-inset.x(), inset.x()),
-                                kCentre.y() + rng.uniform(-inset.y(), inset.y()));
-        found = true;
-        for (std::size_t j = 0; j < xy.size() && found; ++j)
-          found = (xy[j] - c).norm() >= spacing * (fp[j].radius_xy + r);
-        if (found) xy.push_back(c);
+  const Eigen::Vector2d lo = kCentre - half + Eigen::Vector2d::Constant(0.005);
+  const Eigen::Vector2d hi = kCentre + half - Eigen::Vector2d::Constant(0.005);
+  for (double scale = 1.0; scale > 0.79; scale -= 0.04) {
+    for (int round = 0; round < 4; ++round) {
+      std::vector<Rect> placed;
+      std::vector<double> yaws;
+      bool ok = true;
+      for (std::size_t i = 0; i < objs.size() && ok; ++i) {
+        bool found = false;
+        for (int tries = 0; tries < 400 && !found; ++tries) {
+          const Eigen::Vector2d c(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()));
+          const double yaw_rad = rng.uniform(0, 2 * M_PI);
+          const Rect r = footprint_rect(fp[i], c, yaw_rad, scale);
+          if (!inside(footprint_rect(fp[i], c, yaw_rad, 1.0), lo, hi)) continue;
+          found = true;
+          for (const Rect& q : placed) found = found && !overlap(q, r);
+          if (found) {
+            placed.push_back(r);
+            yaws.push_back(yaw_rad);
+            objs[i].position_m = Eigen::Vector3d(c.x(), c.y(), -fp[i].lowest_z + 0.003);
+            objs[i].orientation = yaw(yaw_rad);
+          }
+        }
+        ok = found;
       }
-      ok = found;
+      if (ok) return;
     }
-    if (!ok) continue;
-    for (std::size_t i = 0; i < objs.size(); ++i) {
-      objs[i].position_m = Eigen::Vector3d(xy[i].x(), xy[i].y(), -fp[i].lowest_z + 0.003);
-      objs[i].orientation = yaw(rng.uniform(0, 2 * M_PI));
-    }
-    return;
   }
   throw SceneError("cannot stand " + std::to_string(objs.size()) + " objects apart in the task-space");
 }
@@ -163,6 +200,7 @@ void SceneGenConfig::validate() const {
   detail::check_int_range("scene.max_redrops", max_redrops, 0, 20);
   detail::check_int_range("scene.max_tries", max_tries, 1, 100);
   detail::check_range("scene.max_middle_dimension_m", max_middle_dimension_m, 0.0, 10.0);
+  detail::check_range("scene.min_smallest_dimension_m", min_smallest_dimension_m, 0.0, 10.0);
 }
 
 namespace {
@@ -178,12 +216,14 @@ std::unique_ptr<TrialCell> generate_once(const SceneGenConfig& config, const obj
       pool.push_back(e);
     }
   }
-  if (config.max_middle_dimension_m > 0) {
+  if (config.max_middle_dimension_m > 0 || config.min_smallest_dimension_m > 0) {
     std::vector<const objects::CatalogEntry*> fit;
     for (const auto* e : pool) {
       Eigen::Vector3d d = e->dimensions_m;
       std::sort(d.data(), d.data() + 3);
-      if (d[1] <= config.max_middle_dimension_m) fit.push_back(e);
+      if ((config.max_middle_dimension_m <= 0 || d[1] <= config.max_middle_dimension_m) &&
+          d[0] >= config.min_smallest_dimension_m)
+        fit.push_back(e);
     }
     pool = fit;
   }
@@ -191,7 +231,9 @@ std::unique_ptr<TrialCell> generate_once(const SceneGenConfig& config, const obj
   detail::Rng rng(detail::derive_seed(seed, 0x5ce));
   // Without repeats while the pool lasts (a seeded Fisher-Yates shuffle).
   std::vector<const objects::CatalogEntry*> order = pool;
-  for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+  const std::size_t fixed_front = config.keep_first ? 1 : 0;
+  for (std::size_t i = order.size(); i > fixed_front + 1; --i)
+    std::swap(order[i - 1], order[fixed_front + rng.below(i - fixed_front)]);
 
   SceneSpec spec;
   spec.environment = config.environment;

@@ -42,6 +42,7 @@ std::string fixed(double v, int digits) {
 void TrialCellConfig::validate() const {
   detail::check_range("cell.linear_speed_m_s", linear_speed_m_s, 0.0, 2.0, true);
   detail::check_range("cell.gripper_timeout_s", gripper_timeout_s, 0.0, 10.0, true);
+  detail::check_range("cell.gripper_speed_m_s", gripper_speed_m_s, 0.02, 0.15);
   detail::check_range("cell.holding_min_opening_m", holding_min_opening_m, 0.0, 0.085);
   detail::check_range("cell.limits.max_velocity_rad_s", limits.max_velocity_rad_s, 0.0, 3.15, true);
   detail::check_range("cell.limits.max_acceleration_rad_s2", limits.max_acceleration_rad_s2, 0.0, 40.0, true);
@@ -59,6 +60,8 @@ TrialCell::TrialCell(const SceneSpec& spec, const objects::Catalog& catalog, con
                                   robot::ArmModel::from_urdf_file(data_dir() + "/models/ur5/ur5.urdf"));
   renderer_ = make_renderer(RenderBackend::kOsmesa, kWidth, kHeight);
   camera_ = camera_id(m, "kinect");
+
+  for (const auto& name : arm_->arm().joint_names()) arm_dofs_.push_back(model_->jnt_dofadr[find(m, mjOBJ_JOINT, name.c_str())]);
 
   // Which part of the cell each geom belongs to.
   const int gripper = find(m, mjOBJ_BODY, "gripper");
@@ -124,6 +127,7 @@ TrialCell::TrialCell(const SceneSpec& spec, const objects::Catalog& catalog, con
   home_joints_ = *q;
   arm_->set_joints(home_joints_);
   arm_->command_gripper(max_opening(), grip_force_n_);
+  command_opening_ = max_opening();
   const int lf = m->jnt_qposadr[find(m, mjOBJ_JOINT, "finger_left")];
   const int rf = m->jnt_qposadr[find(m, mjOBJ_JOINT, "finger_right")];
   data_->qpos[lf] = data_->qpos[rf] = 0.0;  // open
@@ -144,7 +148,10 @@ trial::Cell TrialCell::cell() {
   return c;
 }
 
-void TrialCell::step() { arm_->step(); }
+void TrialCell::step() {
+  arm_->step();
+  if (step_hook_) step_hook_();
+}
 
 double TrialCell::max_object_speed() const {
   double fastest = 0.0;
@@ -203,13 +210,27 @@ bool TrialCell::reachable(const Eigen::Isometry3d& X_world_tcp) const { return a
 trial::MotionStatus TrialCell::move_to(const Eigen::Isometry3d& X_world_tcp) {
   const auto q = arm_->solve(X_world_tcp);
   if (!q) return trial::MotionStatus::kUnreachable;
-  arm_->move_to(*q, config_.limits);
+  arm_->move_to(*q, config_.limits, step_hook_);
+  wait_still();
   return trial::MotionStatus::kDone;
 }
 
 trial::MotionStatus TrialCell::move_home() {
-  arm_->move_to(home_joints_, config_.limits);
+  arm_->move_to(home_joints_, config_.limits, step_hook_);
+  wait_still();
   return trial::MotionStatus::kDone;
+}
+
+void TrialCell::wait_still() {
+  // The servos lag the path: let the arm come to rest (as a UR does before
+  // it reports a move done), at most 0.5 s.
+  const double dt = model_->opt.timestep;
+  for (double t = 0; t < 0.5; t += dt) {
+    double fastest = 0.0;
+    for (int dof : arm_dofs_) fastest = std::max(fastest, std::abs(data_->qvel[dof]));
+    if (fastest < 0.01) return;
+    step();
+  }
 }
 
 trial::MotionStatus TrialCell::move_linear(const Eigen::Isometry3d& X_world_tcp, double force_limit_n,
@@ -275,31 +296,36 @@ trial::MotionStatus TrialCell::move_linear(const Eigen::Isometry3d& X_world_tcp,
 
 Eigen::Isometry3d TrialCell::tcp() const { return arm_->tcp(); }
 
-void TrialCell::wait_gripper(double target_opening_m) {
+void TrialCell::drive_gripper(double target_opening_m, double force_n) {
+  // The command moves at the gripper's speed (a 2F-85 closes at 20-150
+  // mm/s), not in one jump: a finger driven only by its force limit would
+  // hit an object at over 1 m/s and fling it.
   const double dt = model_->opt.timestep;
+  const double start = command_opening_;
+  const double ramp_s = std::abs(target_opening_m - start) / config_.gripper_speed_m_s;
   const int need = static_cast<int>(std::ceil(0.05 / dt));
   int still = 0;
   double last = opening();
-  for (double t = 0; t < config_.gripper_timeout_s; t += dt) {
+  for (double t = 0; t < ramp_s + config_.gripper_timeout_s; t += dt) {
+    const double s = ramp_s > 0 ? std::min(1.0, (t + dt) / ramp_s) : 1.0;
+    command_opening_ = start + s * (target_opening_m - start);
+    arm_->command_gripper(command_opening_, force_n);
     step();
     const double now = opening();
-    if (std::abs(now - target_opening_m) < 0.0005) return;
-    still = std::abs(now - last) < 1e-3 * dt ? still + 1 : 0;  // below 1 mm/s
+    if (s >= 1.0) {
+      if (std::abs(now - target_opening_m) < 0.0005) return;
+      still = std::abs(now - last) < 1e-3 * dt ? still + 1 : 0;  // below 1 mm/s
+      if (still >= need) return;
+    }
     last = now;
-    if (t > 0.1 && still >= need) return;
   }
 }
 
-void TrialCell::open(double opening_m) {
-  const double target = std::clamp(opening_m, 0.0, max_opening());
-  arm_->command_gripper(target, grip_force_n_);
-  wait_gripper(target);
-}
+void TrialCell::open(double opening_m) { drive_gripper(std::clamp(opening_m, 0.0, max_opening()), grip_force_n_); }
 
 void TrialCell::close(double force_n) {
   grip_force_n_ = force_n;
-  arm_->command_gripper(0.0, force_n);
-  wait_gripper(0.0);
+  drive_gripper(0.0, force_n);
 }
 
 double TrialCell::opening() const { return arm_->gripper_opening(); }
@@ -342,7 +368,27 @@ std::vector<trial::ObjectView> TrialCell::objects() const {
   return views;
 }
 
-void TrialCell::wait(double seconds) { arm_->wait(seconds); }
+std::string TrialCell::object_near(const Eigen::Vector3d& point) const {
+  // The object whose bounding sphere the point is deepest inside (or
+  // nearest to).
+  std::string best;
+  double best_gap = 0.05;  // further than 5 cm from every object: none
+  for (std::size_t i = 0; i < object_bodies_.size(); ++i) {
+    const int b = object_bodies_[i];
+    const Eigen::Vector3d c(data_->xipos[3 * b], data_->xipos[3 * b + 1], data_->xipos[3 * b + 2]);
+    const double gap = (c - point).norm() - object_radius_[i];
+    if (gap < best_gap) {
+      best_gap = gap;
+      best = spec_.objects[i].body_name;
+    }
+  }
+  return best;
+}
+
+void TrialCell::wait(double seconds) {
+  const int steps = static_cast<int>(std::ceil(seconds / model_->opt.timestep));
+  for (int k = 0; k < steps; ++k) step();
+}
 
 double TrialCell::time_s() const { return data_->time; }
 

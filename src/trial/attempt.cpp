@@ -53,6 +53,7 @@ void AttemptConfig::validate() const {
   check_range("attempt.lift_height_m", lift_height_m, 0.05, 1.0);
   check_range("attempt.grip_force_n", grip_force_n, 20.0, 235.0);
   check_range("attempt.opening_margin_m", opening_margin_m, 0.0, 0.1);
+  check_range("attempt.max_opening_m", max_opening_m, 0.0, 1.0, true);
   check_range("attempt.descent_force_limit_n", descent_force_limit_n, 0.0, 1000.0, true);
   check_range("attempt.floor_clearance_m", floor_clearance_m, 0.0, 0.1);
   check_range("attempt.wall_clearance_m", wall_clearance_m, 0.0, 0.1);
@@ -83,7 +84,8 @@ GraspMotion grasp_motion(const Grasp& grasp, const AttemptConfig& config, const 
   m.pre_grasp.translation().z() =
       std::max(m.pre_grasp.translation().z(), workspace.floor_z_m + config.lift_height_m);
   m.lift = m.pre_grasp;
-  m.opening_m = grasp.opening_m + config.opening_margin_m;
+  m.opening_m = config.open_fully ? config.max_opening_m
+                                 : std::min(grasp.opening_m + config.opening_margin_m, config.max_opening_m);
   return m;
 }
 
@@ -206,6 +208,7 @@ AttemptRecord run_attempt(Cell& cell, const AttemptPlan& attempt_plan, const Att
       r.grasp_position_m = candidate.centre_world_m;
       r.opening_m = candidate.opening_m;
       r.grasp_yaw_rad = yaw_of(m.grasp);
+      r.target = cell.referee->object_near(candidate.centre_world_m);
     }
   }
   if (!chosen) {
@@ -214,6 +217,7 @@ AttemptRecord run_attempt(Cell& cell, const AttemptPlan& attempt_plan, const Att
     return finish(rejected, why + count);
   }
   r.rank = chosen->rank;
+  r.target = cell.referee->object_near(chosen->centre_world_m);
   r.score = chosen->score;
   r.grasp_position_m = chosen->centre_world_m;
   r.opening_m = chosen->opening_m;

@@ -47,7 +47,7 @@ void Progress::advance(int done, const std::string& note) {
 
 void Progress::add_total(int more) {
   std::lock_guard<std::mutex> lock(mutex_);
-  total_ += std::max(more, 0);
+  total_ = std::max(done_, total_ + more);
 }
 
 std::string Progress::line() const {

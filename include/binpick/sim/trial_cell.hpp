@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,7 +23,8 @@ namespace binpick::sim {
 struct TrialCellConfig {
   ArmLimits limits{3.14, 6.0};        ///< joint moves
   double linear_speed_m_s = 0.3;      ///< straight TCP moves (descent, lift), (0, 2]
-  double gripper_timeout_s = 1.5;     ///< longest wait for the fingers to stop, (0, 10]
+  double gripper_timeout_s = 1.0;     ///< longest wait for the fingers to stop after the command arrives, (0, 10]
+  double gripper_speed_m_s = 0.1;     ///< how fast the opening changes, [0.02, 0.15] (2F-85: 20-150 mm/s)
   double holding_min_opening_m = 0.002;  ///< closed wider than this = "holding", [0, 0.085]
   synth::KinectNoiseConfig noise;     ///< the depth camera's noise (Kinect V1 by default)
   std::uint64_t noise_seed = 0;       ///< frame k uses derive(noise_seed, k)
@@ -61,6 +63,8 @@ class TrialCell final : public trial::DepthSource,
   bool settle(double speed_m_s, double timeout_s);
   /// Pairs of objects penetrating deeper than `depth_m`, as text ("" if none).
   std::string penetrations(double depth_m) const;
+  /// Called after every physics step (e.g. a video recorder); empty: none.
+  void set_step_hook(std::function<void()> hook) { step_hook_ = std::move(hook); }
   /// An RGB frame of a camera of the cell: "kinect" or "overview" (for
   /// pictures and videos).
   cv::Mat3b render_rgb(const std::string& camera = "kinect");
@@ -82,6 +86,7 @@ class TrialCell final : public trial::DepthSource,
   double max_opening() const override { return 0.085; }
   // trial::Referee
   std::vector<trial::ObjectView> objects() const override;
+  std::string object_near(const Eigen::Vector3d& point_world) const override;
   void wait(double seconds) override;
   std::string failure() override;
   double time_s() const override;
@@ -89,7 +94,8 @@ class TrialCell final : public trial::DepthSource,
  private:
   enum class Part : unsigned char { kEnvironment, kArm, kGripper, kLeftFinger, kRightFinger, kObject };
   void step();
-  void wait_gripper(double target_opening_m);
+  void drive_gripper(double target_opening_m, double force_n);
+  void wait_still();
   bool in_task_space(const Eigen::Vector3d& p) const;
 
   SceneSpec spec_;
@@ -104,13 +110,16 @@ class TrialCell final : public trial::DepthSource,
   trial::Workspace workspace_;
   Eigen::Isometry3d home_ = Eigen::Isometry3d::Identity();
   robot::Joints home_joints_;
+  std::vector<int> arm_dofs_;
   std::vector<int> object_bodies_;
   std::vector<double> object_radius_;  ///< bounding radius about the COM [m]
   std::vector<Part> geom_part_;
   std::vector<int> geom_object_;       ///< index into object_bodies_, -1 otherwise
   Eigen::Vector3d drop_lo_, drop_hi_;  ///< the drop zone, world, axis-aligned
   double grip_force_n_ = 60.0;
+  double command_opening_ = 0.085;
   std::uint64_t frames_ = 0;
+  std::function<void()> step_hook_;
   int warnings_seen_[mjNWARNING] = {};
 };
 
@@ -123,6 +132,7 @@ struct SceneGenConfig {
   Arrangement arrangement = Arrangement::kClutter;
   int objects = 10;                  ///< [1, 60]
   std::vector<std::string> pool;     ///< catalogue names to draw from; empty: the whole catalogue
+  bool keep_first = false;           ///< always draw pool[0] (the object being tried)
   double rest_speed_m_s = 0.005;     ///< at rest below this
   double settle_timeout_s = 4.0;
   int max_redrops = 3;               ///< rounds of dropping again the objects that left the task-space
@@ -130,6 +140,9 @@ struct SceneGenConfig {
   /// Draw only objects whose middle dimension is at most this [m] (they fit
   /// the gripper in their resting pose); 0: no limit.
   double max_middle_dimension_m = 0.0;
+  /// Draw only objects whose smallest dimension is at least this [m] (they
+  /// stand above the planner's depth margin); 0: no limit.
+  double min_smallest_dimension_m = 0.0;
   void validate() const;
 };
 

@@ -23,7 +23,9 @@ struct AttemptConfig {
   double approach_height_m = 0.12;   ///< pre-grasp: this far above the grasp along -approach, [0.02, 0.5]
   double lift_height_m = 0.30;       ///< lift the TCP to this height above the floor, [0.05, 1]
   double grip_force_n = 60.0;        ///< [20, 235]
+  bool open_fully = true;            ///< open to the full stroke before the descent (else the planned opening + margin)
   double opening_margin_m = 0.02;    ///< open this much wider than the planned opening, [0, 0.1]
+  double max_opening_m = 0.085;      ///< the gripper's stroke [m], (0, 1]
   double descent_force_limit_n = 30; ///< guarded descent stops above this contact force, (0, 1000]
   double floor_clearance_m = 0.008;  ///< lowest TCP height above the floor, [0, 0.1]
   double wall_clearance_m = 0.005;   ///< footprint kept this far inside the walls, [0, 0.1]
@@ -47,6 +49,9 @@ class Referee {
  public:
   virtual ~Referee() = default;
   virtual std::vector<ObjectView> objects() const = 0;
+  /// The object at (or nearest within a few cm of) a point in the world:
+  /// what a grasp aimed at; "" when none.
+  virtual std::string object_near(const Eigen::Vector3d& point_world) const = 0;
   /// Lets time pass with the arm still (objects settle, a released object falls).
   virtual void wait(double seconds) = 0;
   /// A simulation failure since the last call ("" when none): NaN, contact

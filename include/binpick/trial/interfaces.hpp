@@ -77,7 +77,7 @@ class Gripper {
 /// Where the cell's fixed obstacles are, for the checks before a move.
 struct Workspace {
   Eigen::Vector3d task_centre_m = Eigen::Vector3d(0.45, 0, 0);  ///< centre of the task-space floor, world
-  Eigen::Vector2d task_half_extent_m = Eigen::Vector2d(0.175, 0.25);  ///< x, y
+  Eigen::Vector2d task_half_extent_m = Eigen::Vector2d(0.2, 0.3);  ///< x, y
   bool walls = true;              ///< a bin: walls around the task-space
   double wall_height_m = 0.15;    ///< rim above the floor
   double floor_z_m = 0.0;         ///< the surface objects rest on

@@ -19,7 +19,8 @@ class Progress {
   /// experiment and the last outcome). Plain mode writes a line at most every
   /// `line_interval_s` seconds and at every 10% step.
   void advance(int done, const std::string& note);
-  /// The total may grow (a run needs more attempts than expected).
+  /// The total may grow or shrink (a run needs more or fewer attempts than
+  /// expected); it never drops below what is done.
   void add_total(int more);
   /// Final line with the elapsed time (once; later calls write nothing).
   void finish();

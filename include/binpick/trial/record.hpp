@@ -39,6 +39,7 @@ struct AttemptRecord {
   Outcome outcome = Outcome::kNoGrasp;
   std::string reason;       ///< readable detail (the planner's reason, the IK waypoint, ...)
   std::string object;       ///< the object picked or last held; empty when none
+  std::string target;       ///< the object the grasp aimed at (nearest the grasp point); empty when none
   int rank = 0;             ///< rank of the grasp tried (the best one that passed the checks); 0 when none
   double score = 0.0;       ///< the chosen grasp's planner score
   Eigen::Vector3d grasp_position_m = Eigen::Vector3d::Zero();  ///< palm point, world

@@ -1,0 +1,101 @@
+// Experiments: one YAML file each under scenes/experiments/, run as
+// clear-the-bin runs in the simulated cell, on every core.
+//
+//   name: table1_clutter_red_11          # [a-z0-9_]+, the file's stem
+//   title: "Table I row 1: clutter in the red bin, 11 objects"
+//   table: I                             # I | II | III | extra
+//   label: Clutter(Red)                  # the paper's "Environment" column
+//   environment: bin                     # bin | table
+//   arrangement: clutter                 # clutter | separated
+//   objects: 11                          # [1, 60]
+//   planners: [gdi]                      # any of gdi random centroid min_eigen_axis highest_point
+//   repeats: 5                           # [1, 1000]; each repeat is a new scene, the same for every planner
+//   seed: 101                            # scene r uses derive(seed, r)
+//   paper: {not: 11, op: 10, mt: 12, alpha: 90.90, beta: 91.67}   # optional: the paper's row
+//   k: {min: 6, max: 12}                 # or {per_object: true}
+//   pool: {max_middle_dimension_m: 0.08, min_smallest_dimension_m: 0.025, names: [...]}
+//   limits: {max_attempts: 0, max_consecutive_failures: 5}
+//   attempt: {grip_force_n: 60, ...}     # AttemptConfig fields
+//   plan: {...}                          # a planner configuration, as `binpick plan --config`
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "binpick/core/planner.hpp"
+#include "binpick/objects/catalog.hpp"
+#include "binpick/sim/trial_cell.hpp"
+#include "binpick/trial/progress.hpp"
+#include "binpick/trial/report.hpp"
+#include "binpick/trial/run.hpp"
+
+namespace binpick::trial {
+
+struct Experiment {
+  std::string name;
+  std::string title;
+  std::string table = "extra";
+  std::string label;
+  sim::SceneGenConfig scene;
+  std::vector<PlannerKind> planners{PlannerKind::kGdi};
+  int repeats = 1;
+  std::uint64_t seed = 0;
+  std::optional<PaperRow> paper;
+  PlanConfig plan;
+  KPolicy k;
+  AttemptConfig attempt;
+  RunLimits limits;
+  std::string source;  ///< the file it came from
+  void validate() const;
+  nlohmann::json to_json() const;
+};
+
+/// Reads an experiment file. Throws io::InputError naming the file and the
+/// key for malformed YAML, unknown keys, wrong types and bad values.
+Experiment read_experiment(const std::string& path);
+/// The built-in experiments: <data dir>/scenes/experiments/*.yaml, by name.
+std::vector<std::string> experiment_names();
+/// The file of a built-in experiment, or `name_or_path` when it is a path.
+std::string experiment_path(const std::string& name_or_path);
+/// The quick form for CI: one repeat, at most `objects` objects, at most 12
+/// attempts.
+Experiment quick(Experiment e, int objects = 3);
+
+/// One run to do: an experiment, a planner, a repeat.
+struct RunJob {
+  std::shared_ptr<const Experiment> experiment;  ///< shared by the experiment's jobs
+  PlannerKind planner = PlannerKind::kGdi;
+  int repeat = 0;
+  std::uint64_t scene_seed = 0;  ///< the same for every planner of a repeat
+  std::uint64_t run_seed = 0;
+};
+std::vector<RunJob> make_jobs(const std::vector<Experiment>& experiments);
+
+struct RunnerOptions {
+  int threads = 1;                 ///< simulations at once, one per thread; 0: every core
+  Progress* progress = nullptr;    ///< advanced once per attempt
+  /// Called (from the job's thread) with the first attempt's frame and plan
+  /// of repeat 0 of each experiment and planner: the stage pictures.
+  std::function<void(const RunJob&, const DepthFrame&, const PlanResult&)> on_first_plan;
+  /// Called from the job's thread once the scene is made, before the first
+  /// attempt (e.g. to attach a video recorder).
+  std::function<void(const RunJob&, sim::TrialCell&)> on_cell;
+};
+
+/// Runs every job; the records come back in job order whatever the thread
+/// count, and equal a single-threaded run's (timings aside). A scene that
+/// cannot be made, or a simulation failure, ends that run with RunEnd::kError
+/// and its message; the other runs go on.
+std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::Catalog& catalog,
+                                const RunnerOptions& options);
+
+/// The attempts expected for progress: objects + 1 per run.
+int expected_attempts(const std::vector<RunJob>& jobs);
+
+}  // namespace binpick::trial

@@ -1,0 +1,27 @@
+# Table I row 3: clutter on the wooden table, 15 objects (Pharswan et al., Table I).
+name: table1_clutter_wood_15a
+title: "Table I row 3: clutter on the wooden table, 15 objects"
+table: I
+label: Clutter(Wood)
+environment: table
+arrangement: clutter
+objects: 15
+planners: [gdi]
+seed: 103
+paper: {not: 15, op: 13, mt: 17, alpha: 86.67, beta: 88.24}
+k: {min: 6, max: 12}          # the paper: 6 to 12 in clutter, whatever the count
+repeats: 3
+pool:
+  # Objects an 85 mm two-finger gripper can hold from above in their resting
+  # pose (middle dimension at most 80 mm) and that stand above the paper's
+  # 25 mm depth margin (smallest dimension at least 25 mm): 21 of the 50. See
+  # README "Which objects the experiments use".
+  max_middle_dimension_m: 0.08
+  min_smallest_dimension_m: 0.025
+limits: {max_attempts: 0, max_consecutive_failures: 5}   # 0: 2 x objects + 2
+plan:
+  # The paper's parameters: l_v 30 px, depth margin 0.025 m, camera at 1.3 m
+  # (the cell's Kinect). Fingertips at most 40 mm below the palm point (the
+  # 2F-85's pads reach about that far around an object).
+  gripper: {opening_px: 30, max_finger_depth_m: 0.04}
+  filter: {depth_margin_m: 0.025}

@@ -1,0 +1,27 @@
+# Table II row 2: separated on the wooden table, 15 objects (Pharswan et al., Table II).
+name: table2_separated_wood_15
+title: "Table II row 2: separated on the wooden table, 15 objects"
+table: II
+label: Seperated(Wood)
+environment: table
+arrangement: separated
+objects: 15
+planners: [gdi]
+seed: 202
+paper: {not: 15, op: 15, mt: 15, alpha: 100, beta: 100}
+k: {per_object: true}         # the paper: K = the objects present when separated
+repeats: 3
+pool:
+  # Objects an 85 mm two-finger gripper can hold from above in their resting
+  # pose (middle dimension at most 80 mm) and that stand above the paper's
+  # 25 mm depth margin (smallest dimension at least 25 mm): 21 of the 50. See
+  # README "Which objects the experiments use".
+  max_middle_dimension_m: 0.08
+  min_smallest_dimension_m: 0.025
+limits: {max_attempts: 0, max_consecutive_failures: 5}   # 0: 2 x objects + 2
+plan:
+  # The paper's parameters: l_v 30 px, depth margin 0.025 m, camera at 1.3 m
+  # (the cell's Kinect). Fingertips at most 40 mm below the palm point (the
+  # 2F-85's pads reach about that far around an object).
+  gripper: {opening_px: 30, max_finger_depth_m: 0.04}
+  filter: {depth_margin_m: 0.025}

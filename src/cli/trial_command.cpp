@@ -1,0 +1,356 @@
+// binpick trial / reproduce / objects try: clear-the-bin runs in the
+// simulated cell, their logs, tables and pictures.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <spdlog/spdlog.h>
+
+#include "binpick/core/visualize.hpp"
+#include "binpick/io/error.hpp"
+#include "binpick/io/results_io.hpp"
+#include "binpick/sim/cell.hpp"
+#include "binpick/trial/experiment.hpp"
+#include "binpick/version.hpp"
+#include "cli/commands.hpp"
+
+namespace binpick::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TrialOptions {
+  std::string experiment;          // trial
+  std::string planner;             // trial: only this planner
+  long long seed = -1;             // trial: override the experiment's seed
+  int repeats = 0;                 // override
+  bool quick = false;              // reproduce
+  int threads = 0;
+  std::string out;
+  std::string video;               // trial: MP4 of the first run
+  std::string catalog;             // objects try: catalogue file or folder
+  std::string object;              // objects try
+  int attempts_objects = 0;        // objects try: clutter size
+};
+
+// Records the overview camera of one cell at 15 frames per simulated second.
+class VideoRecorder {
+ public:
+  VideoRecorder(const std::string& path, sim::TrialCell& cell) : path_(path), cell_(cell) {
+    tmp_ = path + ".part.mp4";
+    if (!writer_.open(tmp_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 15.0, cv::Size(640, 480)))
+      throw io::InputError(path, "cannot open an MP4 writer (OpenCV videoio without an MPEG-4 encoder?)");
+    cell.set_step_hook([this] {
+      if (cell_.time_s() + 1e-9 < next_) return;
+      next_ += 1.0 / 15.0;
+      writer_.write(cell_.render_rgb("overview"));
+      ++frames_;
+    });
+  }
+  ~VideoRecorder() {
+    if (!finished_) {
+      writer_.release();
+      std::error_code ec;
+      fs::remove(tmp_, ec);
+    }
+  }
+  void finish() {
+    writer_.release();
+    fs::rename(tmp_, path_);
+    finished_ = true;
+  }
+  int frames() const { return frames_; }
+
+ private:
+  std::string path_, tmp_;
+  sim::TrialCell& cell_;
+  cv::VideoWriter writer_;
+  double next_ = 0.0;
+  int frames_ = 0;
+  bool finished_ = false;
+};
+
+std::string picture_name(const trial::RunJob& job) {
+  return "pictures/" + job.experiment->name + "__" + to_string(job.planner) + ".png";
+}
+
+// Runs the experiments and writes every results file together.
+int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions& o, const std::string& command,
+                  const std::string& who, const objects::Catalog& catalog) {
+  const std::vector<trial::RunJob> jobs = trial::make_jobs(experiments);
+  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  spdlog::info("{}: {} experiment(s), {} run(s), {} thread(s), results to {}", who, experiments.size(), jobs.size(),
+               threads, o.out);
+  trial::Progress progress(trial::expected_attempts(jobs), who, stderr, -1, spdlog::get_level() > spdlog::level::info);
+
+  std::mutex mutex;
+  io::OutputSet out;
+  std::unique_ptr<VideoRecorder> video;
+  trial::RunnerOptions ro;
+  ro.threads = threads;
+  ro.progress = &progress;
+  ro.on_cell = [&](const trial::RunJob& job, sim::TrialCell& cell) {
+    if (job.repeat != 0 || job.planner != job.experiment->planners.front()) return;
+    cv::Mat3b scene = cell.render_rgb("overview");
+    cv::Mat3b top = cell.render_rgb("kinect");
+    cv::Mat3b both;
+    cv::hconcat(scene, top, both);
+    cv::putText(both, job.experiment->name + ": the scene before the first attempt", {12, 28},
+                cv::FONT_HERSHEY_SIMPLEX, 0.7, {255, 255, 255}, 2, cv::LINE_AA);
+    auto png = io::encode_png(both);
+    std::lock_guard<std::mutex> lock(mutex);
+    out.add("pictures/" + job.experiment->name + "__scene.png", std::move(png));
+    if (!o.video.empty() && !video) video = std::make_unique<VideoRecorder>(o.video, cell);
+  };
+  ro.on_first_plan = [&](const trial::RunJob& job, const trial::DepthFrame& frame, const PlanResult& result) {
+    PlanConfig config = job.experiment->plan;
+    config.planner = job.planner;
+    const StagePictures pictures = draw_stages(config, PlanInput{frame.depth, frame.camera, frame.roi}, result);
+    auto png = io::encode_png(pictures.overview);
+    std::lock_guard<std::mutex> lock(mutex);
+    out.add(picture_name(job), std::move(png));
+  };
+  if (!o.video.empty()) ro.threads = 1;  // the recorder follows the first run's cell
+  const std::vector<trial::RunRecord> runs = trial::run_jobs(jobs, catalog, ro);
+  progress.finish();
+  if (video) {
+    video->finish();
+    spdlog::info("wrote {} ({} frames)", o.video, video->frames());
+  }
+
+  trial::ReportProvenance prov;
+  prov.version = kVersion;
+  prov.git_commit = kGitCommit;
+  prov.command = command;
+  nlohmann::json config = nlohmann::json::array();
+  for (const auto& e : experiments) config.push_back(e.to_json());
+  prov.configuration = {{"experiments", config}};
+  std::vector<trial::ExperimentSummaryInput> summaries;
+  for (const auto& e : experiments) {
+    trial::ExperimentSummaryInput s;
+    s.name = e.name;
+    s.table = e.table;
+    s.label = e.label;
+    s.arrangement = sim::to_string(e.scene.arrangement);
+    s.paper = e.paper;
+    for (const auto& r : runs)
+      if (r.experiment == e.name) s.runs.push_back(r);
+    summaries.push_back(std::move(s));
+  }
+  out.add("attempts.csv", trial::attempts_csv(prov, runs));
+  out.add("attempts.jsonl", trial::attempts_jsonl(prov, runs));
+  out.add("runs.csv", trial::runs_csv(prov, runs));
+  out.add("tables.md", trial::tables_markdown(prov, summaries));
+  nlohmann::json info = {{"tool", "binpick"}, {"version", kVersion}, {"git_commit", kGitCommit}, {"command", command},
+                         {"threads", threads}, {"configuration", prov.configuration}};
+  out.add("experiments.json", info.dump(2) + "\n");
+  out.commit(o.out);
+
+  // A short summary on stdout.
+  int errors = 0;
+  for (const auto& s : summaries) {
+    std::map<std::string, std::vector<const trial::RunRecord*>> by_planner;
+    for (const auto& r : s.runs) by_planner[r.planner].push_back(&r);
+    for (const auto& [planner, rs] : by_planner) {
+      std::vector<double> alpha, beta, gsr;
+      int cleared = 0;
+      for (const auto* r : rs) {
+        if (r->end == trial::RunEnd::kError) {
+          ++errors;
+          std::cerr << who << ": " << s.name << " " << planner << " repeat " << r->repeat + 1 << ": error: " << r->error << "\n";
+          continue;
+        }
+        const trial::RunMetrics m = trial::metrics(*r);
+        alpha.push_back(100 * m.alpha);
+        beta.push_back(100 * m.beta);
+        gsr.push_back(100 * m.gsr);
+        cleared += m.cleared;
+      }
+      const trial::MeanCi a = trial::mean_ci95(alpha), b = trial::mean_ci95(beta), g = trial::mean_ci95(gsr);
+      std::printf("%-34s %-15s alpha %5.1f%% +- %4.1f  beta %5.1f%% +- %4.1f  GSR %5.1f%%  cleared %d/%zu\n",
+                  s.name.c_str(), planner.c_str(), a.mean, a.half_width, b.mean, b.half_width, g.mean, cleared,
+                  rs.size());
+    }
+  }
+  std::printf("wrote %s/tables.md, attempts.csv, attempts.jsonl, runs.csv, experiments.json and pictures/\n",
+              o.out.c_str());
+  if (errors > 0) {
+    std::cerr << who << ": error: " << errors << " run(s) failed in the simulation (see runs.csv)\n";
+    return kExitBadInput;
+  }
+  return kExitOk;
+}
+
+objects::Catalog load_catalog(const std::string& path) {
+  if (path.empty()) return objects::read_catalog(objects::builtin_catalog_path(sim::data_dir()));
+  if (fs::is_directory(path)) return objects::read_catalog((fs::path(path) / "catalog.yaml").string());
+  return objects::read_catalog(path);
+}
+
+int guarded(const std::string& who, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const io::InputError& e) {
+    std::cerr << who << ": error: " << e.what() << "\n";
+  } catch (const std::invalid_argument& e) {
+    std::cerr << who << ": error: " << e.what() << "\n";
+  } catch (const std::runtime_error& e) {
+    std::cerr << who << ": error: " << e.what() << "\n";
+  }
+  return kExitBadInput;
+}
+
+int run_trial(const TrialOptions& o, const std::string& command) {
+  return guarded("binpick trial", [&] {
+    trial::Experiment e = trial::read_experiment(trial::experiment_path(o.experiment));
+    if (!o.planner.empty()) e.planners = {*planner_from_string(o.planner)};
+    if (o.seed >= 0) e.seed = static_cast<std::uint64_t>(o.seed);
+    if (o.repeats > 0) e.repeats = o.repeats;
+    TrialOptions opts = o;
+    if (opts.out.empty()) opts.out = "results/trial_" + e.name;
+    return run_and_write({e}, opts, command, "binpick trial", load_catalog(o.catalog));
+  });
+}
+
+int run_reproduce(const TrialOptions& o, const std::string& command) {
+  return guarded("binpick reproduce", [&] {
+    std::vector<trial::Experiment> experiments;
+    for (const std::string& name : trial::experiment_names()) {
+      trial::Experiment e = trial::read_experiment(trial::experiment_path(name));
+      if (o.quick) e = trial::quick(e);
+      if (o.repeats > 0) e.repeats = o.repeats;
+      experiments.push_back(e);
+    }
+    if (experiments.empty()) throw io::InputError(sim::data_dir() + "/scenes/experiments", "no experiment files");
+    return run_and_write(experiments, o, command, "binpick reproduce", load_catalog(""));
+  });
+}
+
+// objects try: the object alone (separated, on the table and in the bin)
+// and in clutter with others from the built-in set.
+int run_try(const TrialOptions& o, const std::string& command) {
+  return guarded("binpick objects try", [&] {
+    objects::Catalog catalog = load_catalog(o.catalog);
+    const objects::CatalogEntry* entry = catalog.find(o.object);
+    if (!entry) throw io::InputError(catalog.folder, "no object '" + o.object + "'");
+    // The object and, for clutter, the built-in set in one catalogue.
+    if (!o.catalog.empty()) {
+      const objects::Catalog builtin = load_catalog("");
+      const objects::CatalogEntry copy = *entry;
+      objects::Catalog merged = builtin;
+      merged.objects.erase(std::remove_if(merged.objects.begin(), merged.objects.end(),
+                                          [&](const objects::CatalogEntry& x) { return x.name == copy.name; }),
+                           merged.objects.end());
+      // Built-in files are relative to the built-in folder; the object's to its own.
+      objects::CatalogEntry moved = copy;
+      const fs::path rel = fs::relative(fs::path(catalog.folder), fs::path(builtin.folder));
+      moved.visual_file = (rel / copy.visual_file).lexically_normal().string();
+      for (auto& f : moved.collision_files) f = (rel / f).lexically_normal().string();
+      merged.objects.push_back(moved);
+      catalog = merged;
+    }
+    std::vector<trial::Experiment> experiments;
+    for (const std::string env : {"table", "bin"}) {
+      trial::Experiment e;
+      e.name = "try_" + o.object + "_alone_" + env;
+      e.title = o.object + " alone, " + env;
+      e.label = "Alone(" + env + ")";
+      e.scene.environment = env;
+      e.scene.arrangement = sim::Arrangement::kSeparated;
+      e.scene.objects = 1;
+      e.scene.pool = {o.object};
+      e.k.per_object = true;
+      e.repeats = o.repeats > 0 ? o.repeats : 5;
+      e.seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : 7;
+      e.plan.gripper.max_finger_depth_m = 0.04;
+      experiments.push_back(e);
+    }
+    trial::Experiment c;
+    c.name = "try_" + o.object + "_clutter_bin";
+    c.title = o.object + " in clutter in the bin";
+    c.label = "Clutter(Red)";
+    c.scene.environment = "bin";
+    c.scene.objects = std::max(2, o.attempts_objects);
+    c.scene.pool = {o.object};
+    // The others: the built-in objects that fit the gripper.
+    for (const auto& e : catalog.objects) {
+      Eigen::Vector3d d = e.dimensions_m;
+      std::sort(d.data(), d.data() + 3);
+      if (e.name != o.object && e.category != "user" && d[1] <= 0.08 && d[0] >= 0.025) c.scene.pool.push_back(e.name);
+    }
+    c.scene.keep_first = true;
+    c.repeats = o.repeats > 0 ? o.repeats : 5;
+    c.seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : 7;
+    c.plan.gripper.max_finger_depth_m = 0.04;
+    experiments.push_back(c);
+    TrialOptions opts = o;
+    if (opts.out.empty()) opts.out = "results/try_" + o.object;
+    const int code = run_and_write(experiments, opts, command, "binpick objects try", catalog);
+    // The object's own record: its picks among all attempts.
+    return code;
+  });
+}
+
+void common_options(CLI::App* sub, TrialOptions& o) {
+  sub->add_option("--threads", o.threads, "Simulations at once, one per thread (0: every core)")
+      ->check(CLI::Range(0, 256))
+      ->capture_default_str();
+  sub->add_option("--repeats", o.repeats, "Repeats per experiment (0: the experiment's)")->check(CLI::Range(0, 1000));
+}
+
+}  // namespace
+
+void add_trial_commands(CLI::App& app, const std::string& command, std::function<int()>& run) {
+  auto o = std::make_shared<TrialOptions>();
+  CLI::App* t = app.add_subcommand(
+      "trial", "Run one experiment: clear-the-bin runs in the simulated cell. Writes the per-attempt log "
+               "(CSV, JSON lines), per-run metrics, tables like the paper's and pictures.");
+  t->add_option("--experiment", o->experiment,
+                "Experiment name (scenes/experiments/NAME.yaml) or an experiment YAML file")
+      ->required();
+  std::string planners;
+  for (PlannerKind k : all_planners()) planners += (planners.empty() ? "" : ", ") + std::string(to_string(k));
+  t->add_option("--planner", o->planner, "Only this planner: " + planners)->check([](const std::string& v) {
+    return planner_from_string(v) ? std::string() : "unknown planner '" + v + "'";
+  });
+  t->add_option("--seed", o->seed, "Scene seed (default: the experiment's)")->check(CLI::NonNegativeNumber);
+  t->add_option("--video", o->video, "Write an MP4 of the first run (side view, 15 frames per simulated second)");
+  t->add_option("--out", o->out, "Output folder (default: results/trial_NAME)");
+  common_options(t, *o);
+  t->callback([&run, o, command] { run = [o, command] { return run_trial(*o, command); }; });
+
+  auto r = std::make_shared<TrialOptions>();
+  CLI::App* rp = app.add_subcommand(
+      "reproduce", "Run every experiment of scenes/experiments (the paper's Tables I-III) and write results/ "
+                   "with the paper's numbers beside binpick's. --quick: one repeat of 3 objects each (CI).");
+  rp->add_flag("--quick", r->quick, "One repeat, at most 3 objects per experiment");
+  rp->add_option("--out", r->out, "Output folder")->capture_default_str();
+  r->out = "results";
+  common_options(rp, *r);
+  rp->callback([&run, r, command] { run = [r, command] { return run_reproduce(*r, command); }; });
+}
+
+void add_objects_try_command(CLI::App& objects_app, const std::string& command, std::function<int()>& run) {
+  auto o = std::make_shared<TrialOptions>();
+  CLI::App* t = objects_app.add_subcommand(
+      "try", "Try an object in simulated trials before a real run: alone on the table and in the bin, and in "
+             "clutter with built-in objects. Reports its pick success, failure reasons and pictures.");
+  t->add_option("name", o->object, "Object name")->required();
+  t->add_option("--catalog", o->catalog, "Catalogue file or folder holding the object (e.g. your user objects)");
+  t->add_option("--attempts", o->repeats, "Runs of each kind (default 5)")->check(CLI::Range(1, 100));
+  t->add_option("--clutter", o->attempts_objects, "Objects in the clutter runs (default 6)")->check(CLI::Range(2, 30));
+  o->attempts_objects = 6;
+  t->add_option("--seed", o->seed, "Scene seed")->check(CLI::NonNegativeNumber);
+  t->add_option("--out", o->out, "Output folder (default: results/try_NAME)");
+  t->add_option("--threads", o->threads, "Simulations at once (0: every core)")->check(CLI::Range(0, 256));
+  t->callback([&run, o, command] { run = [o, command] { return run_try(*o, command); }; });
+}
+
+}  // namespace binpick::cli

@@ -1,0 +1,326 @@
+#include "binpick/trial/experiment.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <opencv2/core/utility.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "binpick/io/config_io.hpp"
+#include "binpick/io/error.hpp"
+#include "binpick/sim/cell.hpp"
+#include "core/rng.hpp"
+#include "io/yaml_scalars.hpp"
+
+namespace binpick::trial {
+namespace {
+
+namespace fs = std::filesystem;
+using io::detail::fail;
+using io::detail::to_double;
+using io::detail::to_int;
+using io::detail::to_string_value;
+
+void check_keys(const std::string& file, const std::string& where, const YAML::Node& node,
+                const std::set<std::string>& allowed) {
+  if (!node.IsMap()) fail(file, where, node, "expected a mapping, got " + io::detail::describe_node(node));
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (!allowed.count(key)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(file, (where.empty() ? "" : where + ".") + key, kv.first, "unknown key (expected one of: " + list + ")");
+    }
+  }
+}
+
+bool to_bool(const std::string& file, const std::string& key, const YAML::Node& node) {
+  const std::string v = node.IsScalar() ? node.Scalar() : "";
+  if (v == "true") return true;
+  if (v == "false") return false;
+  fail(file, key, node, "expected true or false, got " + io::detail::describe_node(node));
+}
+
+// Reads `node[key]` into `value` when present, checking the range.
+template <typename T, typename Read>
+void optional_field(const YAML::Node& node, const std::string& key, T& value, Read read) {
+  if (node[key]) value = read(node[key]);
+}
+
+}  // namespace
+
+void Experiment::validate() const {
+  if (!std::regex_match(name, std::regex("[a-z0-9_]+")))
+    throw std::invalid_argument("name must be [a-z0-9_]+, got '" + name + "'");
+  if (table != "I" && table != "II" && table != "III" && table != "extra")
+    throw std::invalid_argument("table must be I, II, III or extra, got '" + table + "'");
+  scene.validate();
+  if (planners.empty()) throw std::invalid_argument("planners must name at least one planner");
+  if (repeats < 1 || repeats > 1000) throw std::invalid_argument("repeats must be in [1, 1000], got " + std::to_string(repeats));
+  plan.validate();
+  k.validate();
+  attempt.validate();
+  limits.validate();
+}
+
+nlohmann::json Experiment::to_json() const {
+  nlohmann::json j;
+  j["name"] = name;
+  j["title"] = title;
+  j["table"] = table;
+  j["label"] = label;
+  j["source"] = source;
+  j["environment"] = scene.environment;
+  j["arrangement"] = sim::to_string(scene.arrangement);
+  j["objects"] = scene.objects;
+  j["pool"] = {{"names", scene.pool},
+               {"max_middle_dimension_m", scene.max_middle_dimension_m},
+               {"min_smallest_dimension_m", scene.min_smallest_dimension_m}};
+  std::vector<std::string> p;
+  for (PlannerKind kind : planners) p.push_back(to_string(kind));
+  j["planners"] = p;
+  j["repeats"] = repeats;
+  j["seed"] = seed;
+  if (paper) j["paper"] = {{"not", paper->not_}, {"op", paper->op}, {"mt", paper->mt}, {"alpha", paper->alpha_pct}, {"beta", paper->beta_pct}};
+  j["k"] = k.per_object ? nlohmann::json{{"per_object", true}} : nlohmann::json{{"min", k.k_min}, {"max", k.k_max}};
+  j["limits"] = {{"max_attempts", limits.max_attempts}, {"max_consecutive_failures", limits.max_consecutive_failures}};
+  j["attempt"] = {{"approach_height_m", attempt.approach_height_m}, {"lift_height_m", attempt.lift_height_m},
+                  {"grip_force_n", attempt.grip_force_n}, {"open_fully", attempt.open_fully},
+                  {"opening_margin_m", attempt.opening_margin_m},
+                  {"descent_force_limit_n", attempt.descent_force_limit_n},
+                  {"floor_clearance_m", attempt.floor_clearance_m}, {"wall_clearance_m", attempt.wall_clearance_m},
+                  {"min_finger_depth_m", attempt.min_finger_depth_m}};
+  j["plan"] = io::plan_config_json(plan);
+  return j;
+}
+
+Experiment read_experiment(const std::string& path) {
+  if (!fs::is_regular_file(path)) throw io::InputError(path, "no such experiment file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw io::InputError(path, io::detail::yaml_error_text(e));
+  }
+  check_keys(path, "", root,
+             {"name", "title", "table", "label", "environment", "arrangement", "objects", "planners", "repeats", "seed",
+              "paper", "k", "pool", "limits", "attempt", "plan"});
+  Experiment e;
+  e.source = path;
+  e.name = fs::path(path).stem().string();
+  optional_field(root, "name", e.name, [&](const YAML::Node& n) { return to_string_value(path, "name", n); });
+  if (e.name != fs::path(path).stem().string())
+    fail(path, "name", root["name"], "must be the file's stem '" + fs::path(path).stem().string() + "', got '" + e.name + "'");
+  optional_field(root, "title", e.title, [&](const YAML::Node& n) { return to_string_value(path, "title", n); });
+  optional_field(root, "table", e.table, [&](const YAML::Node& n) { return to_string_value(path, "table", n); });
+  optional_field(root, "label", e.label, [&](const YAML::Node& n) { return to_string_value(path, "label", n); });
+  optional_field(root, "environment", e.scene.environment,
+                 [&](const YAML::Node& n) { return to_string_value(path, "environment", n); });
+  if (root["arrangement"]) {
+    const std::string a = to_string_value(path, "arrangement", root["arrangement"]);
+    if (a == "clutter") e.scene.arrangement = sim::Arrangement::kClutter;
+    else if (a == "separated") e.scene.arrangement = sim::Arrangement::kSeparated;
+    else fail(path, "arrangement", root["arrangement"], "expected clutter or separated, got '" + a + "'");
+  }
+  optional_field(root, "objects", e.scene.objects, [&](const YAML::Node& n) { return to_int(path, "objects", n); });
+  if (root["planners"]) {
+    const YAML::Node n = root["planners"];
+    if (!n.IsSequence() || n.size() == 0) fail(path, "planners", n, "expected a list of planner names");
+    e.planners.clear();
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string name = to_string_value(path, "planners", n[i]);
+      const auto kind = planner_from_string(name);
+      if (!kind) fail(path, "planners", n[i], "unknown planner '" + name + "' (gdi, random, centroid, min_eigen_axis, highest_point)");
+      e.planners.push_back(*kind);
+    }
+  }
+  optional_field(root, "repeats", e.repeats, [&](const YAML::Node& n) { return to_int(path, "repeats", n); });
+  if (root["seed"]) {
+    const int s = to_int(path, "seed", root["seed"]);
+    if (s < 0) fail(path, "seed", root["seed"], "must be >= 0, got " + std::to_string(s));
+    e.seed = static_cast<std::uint64_t>(s);
+  }
+  if (const YAML::Node p = root["paper"]) {
+    check_keys(path, "paper", p, {"not", "op", "mt", "alpha", "beta"});
+    PaperRow row;
+    row.not_ = to_int(path, "paper.not", p["not"]);
+    row.op = to_int(path, "paper.op", p["op"]);
+    row.mt = to_int(path, "paper.mt", p["mt"]);
+    row.alpha_pct = to_double(path, "paper.alpha", p["alpha"]);
+    row.beta_pct = to_double(path, "paper.beta", p["beta"]);
+    e.paper = row;
+  }
+  if (const YAML::Node k = root["k"]) {
+    check_keys(path, "k", k, {"min", "max", "per_object"});
+    optional_field(k, "min", e.k.k_min, [&](const YAML::Node& n) { return to_int(path, "k.min", n); });
+    optional_field(k, "max", e.k.k_max, [&](const YAML::Node& n) { return to_int(path, "k.max", n); });
+    optional_field(k, "per_object", e.k.per_object, [&](const YAML::Node& n) { return to_bool(path, "k.per_object", n); });
+  }
+  if (const YAML::Node p = root["pool"]) {
+    check_keys(path, "pool", p, {"names", "max_middle_dimension_m", "min_smallest_dimension_m"});
+    if (const YAML::Node n = p["names"]) {
+      if (!n.IsSequence()) fail(path, "pool.names", n, "expected a list of catalogue names");
+      for (std::size_t i = 0; i < n.size(); ++i) e.scene.pool.push_back(to_string_value(path, "pool.names", n[i]));
+    }
+    optional_field(p, "max_middle_dimension_m", e.scene.max_middle_dimension_m,
+                   [&](const YAML::Node& n) { return to_double(path, "pool.max_middle_dimension_m", n); });
+    optional_field(p, "min_smallest_dimension_m", e.scene.min_smallest_dimension_m,
+                   [&](const YAML::Node& n) { return to_double(path, "pool.min_smallest_dimension_m", n); });
+  }
+  if (const YAML::Node l = root["limits"]) {
+    check_keys(path, "limits", l, {"max_attempts", "max_consecutive_failures"});
+    optional_field(l, "max_attempts", e.limits.max_attempts, [&](const YAML::Node& n) { return to_int(path, "limits.max_attempts", n); });
+    optional_field(l, "max_consecutive_failures", e.limits.max_consecutive_failures,
+                   [&](const YAML::Node& n) { return to_int(path, "limits.max_consecutive_failures", n); });
+  }
+  if (const YAML::Node a = root["attempt"]) {
+    check_keys(path, "attempt", a,
+               {"approach_height_m", "lift_height_m", "grip_force_n", "opening_margin_m", "descent_force_limit_n",
+                "floor_clearance_m", "wall_clearance_m", "min_finger_depth_m", "open_fully"});
+    optional_field(a, "open_fully", e.attempt.open_fully,
+                   [&](const YAML::Node& n) { return to_bool(path, "attempt.open_fully", n); });
+    auto d = [&](const char* key, double& v) {
+      optional_field(a, key, v, [&](const YAML::Node& n) { return to_double(path, std::string("attempt.") + key, n); });
+    };
+    d("approach_height_m", e.attempt.approach_height_m);
+    d("lift_height_m", e.attempt.lift_height_m);
+    d("grip_force_n", e.attempt.grip_force_n);
+    d("opening_margin_m", e.attempt.opening_margin_m);
+    d("descent_force_limit_n", e.attempt.descent_force_limit_n);
+    d("floor_clearance_m", e.attempt.floor_clearance_m);
+    d("wall_clearance_m", e.attempt.wall_clearance_m);
+    d("min_finger_depth_m", e.attempt.min_finger_depth_m);
+  }
+  if (const YAML::Node p = root["plan"]) {
+    YAML::Emitter out;
+    out << p;
+    // The planner configuration reader names keys relative to `plan`.
+    e.plan = io::parse_plan_config(out.c_str(), path + " (plan)").config;
+  }
+  try {
+    e.validate();
+  } catch (const std::invalid_argument& x) {
+    throw io::InputError(path, x.what());
+  }
+  return e;
+}
+
+std::vector<std::string> experiment_names() {
+  std::vector<std::string> names;
+  const fs::path dir = fs::path(sim::data_dir()) / "scenes" / "experiments";
+  if (!fs::is_directory(dir)) return names;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string experiment_path(const std::string& name_or_path) {
+  if (name_or_path.find('/') != std::string::npos || fs::path(name_or_path).extension() == ".yaml") return name_or_path;
+  return (fs::path(sim::data_dir()) / "scenes" / "experiments" / (name_or_path + ".yaml")).string();
+}
+
+Experiment quick(Experiment e, int objects) {
+  e.repeats = 1;
+  e.scene.objects = std::min(e.scene.objects, objects);
+  e.limits.max_attempts = e.limits.max_attempts > 0 ? std::min(e.limits.max_attempts, 12) : 0;
+  return e;
+}
+
+std::vector<RunJob> make_jobs(const std::vector<Experiment>& experiments) {
+  std::vector<RunJob> jobs;
+  for (const Experiment& experiment : experiments) {
+    const auto shared = std::make_shared<const Experiment>(experiment);
+    const Experiment& e = *shared;
+    for (int r = 0; r < e.repeats; ++r) {
+      const std::uint64_t scene_seed = detail::derive_seed(e.seed, static_cast<std::uint64_t>(r));
+      for (std::size_t p = 0; p < e.planners.size(); ++p) {
+        RunJob job;
+        job.experiment = shared;
+        job.planner = e.planners[p];
+        job.repeat = r;
+        job.scene_seed = scene_seed;
+        // The planner's own stream: the same for a planner whatever others run.
+        job.run_seed = detail::derive_seed(scene_seed, 0x100 + static_cast<std::uint64_t>(job.planner));
+        jobs.push_back(job);
+      }
+    }
+  }
+  return jobs;
+}
+
+int expected_attempts(const std::vector<RunJob>& jobs) {
+  int n = 0;
+  for (const RunJob& j : jobs) n += j.experiment->scene.objects + 1;
+  return n;
+}
+
+std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::Catalog& catalog,
+                                const RunnerOptions& options) {
+  std::vector<RunRecord> records(jobs.size());
+  const int threads = std::max(1, std::min<int>(options.threads > 0 ? options.threads
+                                                                     : static_cast<int>(std::thread::hardware_concurrency()),
+                                                static_cast<int>(jobs.size())));
+  // One simulation per thread: OpenCV's own pool would only oversubscribe the
+  // cores (the noise model's bytes do not depend on it).
+  const int cv_threads = cv::getNumThreads();
+  if (threads > 1) cv::setNumThreads(1);
+  std::atomic<std::size_t> next{0};
+  auto work = [&]() {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      const RunJob& job = jobs[i];
+      const Experiment& e = *job.experiment;
+      RunRecord& run = records[i];
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        std::unique_ptr<sim::TrialCell> cell = sim::generate_scene(e.scene, catalog, job.scene_seed, {});
+        if (options.on_cell) options.on_cell(job, *cell);
+        trial::Cell c = cell->cell();
+        RunConfig rc;
+        rc.plan = e.plan;
+        rc.plan.planner = job.planner;
+        rc.k = e.k;
+        rc.attempt = e.attempt;
+        rc.limits = e.limits;
+        rc.seed = job.run_seed;
+        auto on_attempt = [&](const AttemptRecord& a) {
+          if (options.progress)
+            options.progress->advance(1, e.name + " " + to_string(job.planner) + " #" + std::to_string(job.repeat + 1) +
+                                             ": " + to_string(a.outcome));
+        };
+        std::function<void(const DepthFrame&, const PlanResult&)> first;
+        if (options.on_first_plan && job.repeat == 0)
+          first = [&](const DepthFrame& f, const PlanResult& p) { options.on_first_plan(job, f, p); };
+        run = run_clear(c, rc, on_attempt, first);
+      } catch (const std::exception& x) {
+        run = RunRecord{};
+        run.end = RunEnd::kError;
+        run.error = x.what();
+        run.limits = e.limits;
+        run.objects = e.scene.objects;
+      }
+      run.experiment = e.name;
+      run.planner = to_string(job.planner);
+      run.repeat = job.repeat;
+      run.scene_seed = job.scene_seed;
+      run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (options.progress && static_cast<int>(run.attempts.size()) != e.scene.objects + 1)
+        options.progress->add_total(static_cast<int>(run.attempts.size()) - (e.scene.objects + 1));
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (threads > 1) cv::setNumThreads(cv_threads);
+  return records;
+}
+
+}  // namespace binpick::trial

@@ -1,0 +1,116 @@
+// Clear-the-bin runs in the simulated cell, end to end: scene generation, the
+// attempt on MuJoCo, the runner on threads.
+#include <gtest/gtest.h>
+
+#include "binpick/objects/catalog.hpp"
+#include "binpick/sim/cell.hpp"
+#include "binpick/sim/trial_cell.hpp"
+#include "binpick/trial/experiment.hpp"
+
+namespace binpick {
+namespace {
+
+const objects::Catalog& catalog() {
+  static const objects::Catalog c = objects::read_catalog(objects::builtin_catalog_path(sim::data_dir()));
+  return c;
+}
+
+// Objects the 2F-85 holds well from above (see the pick test of every object
+// in the README).
+const std::vector<std::string> kEasy = {"soap_bar", "baseball", "deodorant_stick", "dry_erase_eraser", "flashlight"};
+
+trial::Experiment separated_three() {
+  trial::Experiment e;
+  e.name = "test_separated_3";
+  e.scene.environment = "table";
+  e.scene.arrangement = sim::Arrangement::kSeparated;
+  e.scene.objects = 3;
+  e.scene.pool = kEasy;
+  e.k.per_object = true;
+  e.plan.gripper.max_finger_depth_m = 0.04;
+  e.seed = 11;
+  return e;
+}
+
+TEST(SceneGeneration, ObjectsStartInTheTaskSpaceApartAndAtRest) {
+  for (const auto arrangement : {sim::Arrangement::kClutter, sim::Arrangement::kSeparated}) {
+    sim::SceneGenConfig c;
+    c.environment = "bin";
+    c.arrangement = arrangement;
+    c.objects = 6;
+    c.pool = kEasy;
+    auto cell = sim::generate_scene(c, catalog(), 5, {});
+    int in = 0;
+    for (const auto& v : cell->objects()) in += v.in_task_space;
+    EXPECT_EQ(in, 6) << sim::to_string(arrangement);
+    EXPECT_EQ(cell->penetrations(0.005), "") << sim::to_string(arrangement);
+    EXPECT_LT(cell->max_object_speed(), 0.02) << sim::to_string(arrangement);
+    EXPECT_EQ(cell->failure(), "");
+  }
+}
+
+TEST(SceneGeneration, TheSameSeedGivesTheSameScene) {
+  sim::SceneGenConfig c;
+  c.objects = 4;
+  c.pool = kEasy;
+  auto a = sim::generate_scene(c, catalog(), 9, {});
+  auto b = sim::generate_scene(c, catalog(), 9, {});
+  auto d = sim::generate_scene(c, catalog(), 10, {});
+  ASSERT_EQ(a->model()->nq, b->model()->nq);
+  bool differs = false;
+  for (int i = 0; i < a->model()->nq; ++i) {
+    EXPECT_EQ(a->data()->qpos[i], b->data()->qpos[i]) << i;
+    if (i < d->model()->nq && a->data()->qpos[i] != d->data()->qpos[i]) differs = true;
+  }
+  EXPECT_TRUE(differs);
+}
+
+TEST(SceneGeneration, AnImpossibleRequestIsASceneError) {
+  sim::SceneGenConfig c;
+  c.environment = "bin";
+  c.arrangement = sim::Arrangement::kSeparated;
+  c.objects = 40;
+  c.pool = {"foil_roll"};  // 40 rolls of 30 cm do not stand apart in 0.4 x 0.6 m
+  c.max_tries = 1;
+  EXPECT_THROW(sim::generate_scene(c, catalog(), 1, {}), sim::SceneError);
+}
+
+TEST(TrialRun, ThreeSeparatedObjectsAreCleared) {
+  const trial::Experiment e = separated_three();
+  const auto jobs = trial::make_jobs({e});
+  ASSERT_EQ(jobs.size(), 1u);
+  const auto runs = trial::run_jobs(jobs, catalog(), {});
+  ASSERT_EQ(runs.size(), 1u);
+  const trial::RunRecord& run = runs[0];
+  ASSERT_EQ(run.end, trial::RunEnd::kCleared) << run.error;
+  EXPECT_EQ(run.objects, 3);
+  int picked = 0;
+  for (const auto& a : run.attempts) {
+    picked += a.success();
+    if (a.success()) {
+      EXPECT_EQ(a.object, a.target) << "attempt " << a.attempt;
+    }
+  }
+  EXPECT_GE(picked, 2);
+  EXPECT_EQ(run.attempts.back().remaining, 0);
+}
+
+TEST(TrialRun, TheSameSeedGivesTheSameAttemptLogAlsoOnThreads) {
+  trial::Experiment e = separated_three();
+  e.scene.objects = 2;
+  e.planners = {PlannerKind::kGdi, PlannerKind::kCentroid};
+  const auto jobs = trial::make_jobs({e});
+  ASSERT_EQ(jobs.size(), 2u);
+  trial::RunnerOptions one, two;
+  two.threads = 2;
+  const std::string a = trial::attempts_fingerprint(trial::run_jobs(jobs, catalog(), one));
+  const std::string b = trial::attempts_fingerprint(trial::run_jobs(jobs, catalog(), two));
+  EXPECT_EQ(a, b);
+  EXPECT_GT(a.size(), 200u);  // attempts were made
+  e.seed = 12;
+  const auto other = trial::make_jobs({e});
+  EXPECT_NE(trial::attempts_fingerprint(trial::run_jobs(other, catalog(), one)), a);
+}
+
+}  // namespace
+}  // namespace binpick

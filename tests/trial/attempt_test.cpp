@@ -1,0 +1,239 @@
+// The attempt and the clear-the-bin loop against fakes of the cell's
+// interfaces: a synthetic depth camera, an arm that moves instantly (or cannot
+// reach), a gripper and a referee that the test scripts.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "binpick/sim/synthetic_scene.hpp"
+#include "binpick/trial/attempt.hpp"
+#include "binpick/trial/run.hpp"
+
+namespace binpick::trial {
+namespace {
+
+class FakeCell : public DepthSource, public Arm, public Gripper, public Referee {
+ public:
+  explicit FakeCell(int objects) {
+    scene_ = synth::builtin_scene("separated");
+    for (int i = 0; i < objects; ++i) present_.push_back("object_" + std::to_string(i));
+  }
+  // DepthSource
+  DepthFrame capture() override {
+    ++captures;
+    DepthFrame f;
+    f.depth = synth::render(scene_).depth;
+    f.camera = scene_.camera;
+    f.roi = scene_.roi;
+    return f;
+  }
+  // Arm
+  bool reachable(const Eigen::Isometry3d&) const override { return reach; }
+  MotionStatus move_to(const Eigen::Isometry3d& X) override {
+    tcp_ = X;
+    ++moves;
+    return MotionStatus::kDone;
+  }
+  MotionStatus move_linear(const Eigen::Isometry3d& X, double, ContactReport* c) override {
+    tcp_ = X;
+    ++moves;
+    if (hit_floor && c) {
+      c->with_environment = true;
+      c->force_n = 50;
+      c->what = "pad on floor";
+      return MotionStatus::kContact;
+    }
+    return MotionStatus::kDone;
+  }
+  MotionStatus move_home() override {
+    tcp_ = Eigen::Isometry3d::Identity();
+    return MotionStatus::kDone;
+  }
+  Eigen::Isometry3d tcp() const override { return tcp_; }
+  // Gripper
+  void open(double o) override {
+    if (holding_) dropped_.push_back(held_);  // released (over the drop box: the fake arm is always there)
+    opening_ = o;
+    holding_ = false;
+  }
+  void close(double) override {
+    // Scripted: succeed or close on nothing, in turn.
+    const bool grab = script.empty() ? true : script[static_cast<std::size_t>(closes++ % static_cast<int>(script.size()))];
+    holding_ = grab && !present_.empty();
+    opening_ = holding_ ? 0.03 : 0.0;
+    if (holding_) {
+      held_ = present_.back();
+      present_.pop_back();
+    }
+  }
+  double opening() const override { return opening_; }
+  bool holding() const override { return holding_; }
+  double max_opening() const override { return 0.085; }
+  // Referee
+  std::vector<ObjectView> objects() const override {
+    std::vector<ObjectView> v;
+    for (const auto& n : present_) v.push_back({n, true, false, false, true});
+    for (const auto& n : dropped_) v.push_back({n, false, true, false, true});
+    if (holding_) v.push_back({held_, false, false, true, true});
+    return v;
+  }
+  std::string object_near(const Eigen::Vector3d&) const override { return present_.empty() ? "" : present_.back(); }
+  void wait(double) override {}
+  std::string failure() override { return ""; }
+  double time_s() const override { return 0.0; }
+
+  Cell cell() {
+    Cell c;
+    c.depth = this;
+    c.arm = this;
+    c.gripper = this;
+    c.referee = this;
+    c.workspace.walls = false;
+    return c;
+  }
+
+  bool reach = true;
+  bool hit_floor = false;
+  std::vector<bool> script;
+  int captures = 0, moves = 0, closes = 0;
+
+ private:
+  synth::Scene scene_;
+  Eigen::Isometry3d tcp_ = Eigen::Isometry3d::Identity();
+  double opening_ = 0.085;
+  bool holding_ = false;
+  std::string held_;
+  std::vector<std::string> present_, dropped_;
+};
+
+AttemptPlan gdi_plan() {
+  AttemptPlan p;
+  p.config.kmeans.clusters = 3;
+  p.seed = 1;
+  return p;
+}
+
+TEST(Attempt, AGraspTheArmCannotReachIsRecordedAsUnreachableAndNothingMoves) {
+  FakeCell fake(3);
+  fake.reach = false;
+  Cell cell = fake.cell();
+  const AttemptRecord r = run_attempt(cell, gdi_plan(), {}, 1);
+  EXPECT_EQ(r.outcome, Outcome::kUnreachable);
+  EXPECT_NE(r.reason.find("no joint solution"), std::string::npos) << r.reason;
+  EXPECT_EQ(fake.moves, 0);
+  EXPECT_EQ(r.remaining, 3);
+  EXPECT_GT(r.score, 0.0);  // the grasp that was rejected is logged
+}
+
+TEST(Attempt, HittingTheFloorOnTheWayDownIsACollision) {
+  FakeCell fake(3);
+  fake.hit_floor = true;
+  Cell cell = fake.cell();
+  const AttemptRecord r = run_attempt(cell, gdi_plan(), {}, 1);
+  EXPECT_EQ(r.outcome, Outcome::kCollision);
+  EXPECT_NE(r.reason.find("pad on floor"), std::string::npos) << r.reason;
+}
+
+TEST(Attempt, ASuccessfulPickEndsInTheDropBox) {
+  FakeCell fake(2);
+  Cell cell = fake.cell();
+  const AttemptRecord r = run_attempt(cell, gdi_plan(), {}, 1);
+  EXPECT_EQ(r.outcome, Outcome::kSuccess) << r.reason;
+  EXPECT_EQ(r.object, "object_1");
+  EXPECT_EQ(r.remaining, 1);
+  EXPECT_EQ(r.rank, 1);
+}
+
+TEST(Attempt, ClosingOnNothingIsItsOwnReason) {
+  FakeCell fake(2);
+  fake.script = {false};
+  Cell cell = fake.cell();
+  const AttemptRecord r = run_attempt(cell, gdi_plan(), {}, 1);
+  EXPECT_EQ(r.outcome, Outcome::kClosedOnNothing);
+  EXPECT_EQ(r.remaining, 2);
+}
+
+TEST(Attempt, FootprintOutsideTheWallsIsRejectedBeforeMoving) {
+  Grasp g;
+  g.centre_world_m = Eigen::Vector3d(0.45 + 0.19, 0.0, 0.05);  // 1 cm from the far wall
+  g.approach_world = -Eigen::Vector3d::UnitZ();
+  g.closing_world = Eigen::Vector3d::UnitX();                  // fingers towards the wall
+  g.opening_m = 0.06;
+  Workspace w;  // the red bin
+  AttemptConfig c;
+  std::string why;
+  EXPECT_FALSE(footprint_clear(grasp_motion(g, c, w, 0.0), c, w, &why));
+  EXPECT_NE(why.find("x = "), std::string::npos) << why;
+  g.closing_world = Eigen::Vector3d::UnitY();  // along the wall: the fingers fit
+  g.centre_world_m.x() = 0.45 + 0.17;
+  EXPECT_TRUE(footprint_clear(grasp_motion(g, c, w, 0.0), c, w, &why)) << why;
+  w.walls = false;  // the table: no walls
+  g.closing_world = Eigen::Vector3d::UnitX();
+  EXPECT_TRUE(footprint_clear(grasp_motion(g, c, w, 0.0), c, w, &why));
+}
+
+TEST(Attempt, TheGraspIsNeverBelowTheFloorAndTurnsTheShortWay) {
+  Grasp g;
+  g.centre_world_m = Eigen::Vector3d(0.45, 0.0, 0.005);
+  g.approach_world = -Eigen::Vector3d::UnitZ();
+  g.closing_world = Eigen::Vector3d(-1, 0, 0);
+  g.finger_depth_m = 0.03;
+  AttemptConfig c;
+  Workspace w;
+  const GraspMotion m = grasp_motion(g, c, w, 0.0);
+  EXPECT_NEAR(m.grasp.translation().z(), c.floor_clearance_m, 1e-12);
+  EXPECT_GT(m.grasp.linear().col(0).x(), 0.99);  // -x turned to +x: nearer the wrist's yaw 0
+  EXPECT_NEAR(m.grasp.linear().col(2).z(), -1.0, 1e-12);
+  EXPECT_NEAR(m.pre_grasp.translation().z(), c.lift_height_m, 1e-12);
+}
+
+TEST(Run, ClearsAndCountsLikeThePaper) {
+  FakeCell fake(4);
+  fake.script = {true, false, true};  // S F S S F ...
+  Cell cell = fake.cell();
+  RunConfig rc;
+  rc.seed = 3;
+  rc.plan.kmeans.clusters = 3;
+  const RunRecord run = run_clear(cell, rc);
+  ASSERT_EQ(run.end, RunEnd::kCleared);
+  ASSERT_EQ(run.objects, 4);
+  std::string outcomes;
+  for (const auto& a : run.attempts) outcomes += a.success() ? 'S' : 'F';
+  EXPECT_EQ(outcomes, "SFSSFS");
+  const RunMetrics m = metrics(run);
+  EXPECT_EQ(m.op, 3);  // successes within the first NoT = 4 attempts
+  EXPECT_EQ(m.mt, 6);
+  EXPECT_NEAR(m.alpha, 0.75, 1e-12);
+  EXPECT_NEAR(m.beta, 4.0 / 6.0, 1e-12);
+  // Each attempt plans with its own seed and a K drawn from [6, 12].
+  EXPECT_NE(run.attempts[0].seed, run.attempts[1].seed);
+}
+
+TEST(Run, StopsAtTheConsecutiveFailureCap) {
+  FakeCell fake(3);
+  fake.reach = false;
+  Cell cell = fake.cell();
+  RunConfig rc;
+  rc.limits.max_consecutive_failures = 4;
+  const RunRecord run = run_clear(cell, rc);
+  EXPECT_EQ(run.end, RunEnd::kFailureCap);
+  EXPECT_EQ(run.attempts.size(), 4u);
+  const RunMetrics m = metrics(run);
+  EXPECT_FALSE(m.cleared);
+  EXPECT_EQ(m.mt, rc.limits.attempt_cap(3));  // not cleared: MT is the cap
+}
+
+TEST(KPolicy, DrawsFromTheRangeOrCountsTheObjects) {
+  KPolicy k;
+  std::map<int, int> seen;
+  for (std::uint64_t s = 0; s < 400; ++s) ++seen[k.choose(s, 20)];
+  EXPECT_EQ(seen.begin()->first, 6);
+  EXPECT_EQ(seen.rbegin()->first, 12);
+  EXPECT_EQ(seen.size(), 7u);
+  k.per_object = true;
+  EXPECT_EQ(k.choose(1, 5), 5);
+  EXPECT_EQ(k.choose(1, 0), 1);
+}
+
+}  // namespace
+}  // namespace binpick::trial
