@@ -12,11 +12,12 @@ paper: {not: 15, op: 15, mt: 15, alpha: 100, beta: 100}
 k: {per_object: true}         # the paper: K = the objects present when separated
 repeats: 3
 pool:
-  # Objects an 85 mm two-finger gripper can hold from above in their resting
-  # pose (middle dimension at most 80 mm) and that stand above the paper's
-  # 25 mm depth margin (smallest dimension at least 25 mm): 21 of the 50. See
-  # README "Which objects the experiments use".
-  max_middle_dimension_m: 0.08
+  # Objects an 85 mm two-finger gripper can hold from above in their
+  # resting pose with 5 mm to spare on each side (middle dimension at most
+  # 75 mm) and that stand above the paper's 25 mm depth margin (smallest
+  # dimension at least 25 mm): 17 of the 50. README: "Which objects the
+  # experiments use".
+  max_middle_dimension_m: 0.075
   min_smallest_dimension_m: 0.025
 limits: {max_attempts: 0, max_consecutive_failures: 5}   # 0: 2 x objects + 2
 plan:

@@ -83,7 +83,8 @@ std::string picture_name(const trial::RunJob& job) {
 
 // Runs the experiments and writes every results file together.
 int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions& o, const std::string& command,
-                  const std::string& who, const objects::Catalog& catalog) {
+                  const std::string& who, const objects::Catalog& catalog,
+                  std::vector<trial::RunRecord>* records = nullptr) {
   const std::vector<trial::RunJob> jobs = trial::make_jobs(experiments);
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   spdlog::info("{}: {} experiment(s), {} run(s), {} thread(s), results to {}", who, experiments.size(), jobs.size(),
@@ -120,6 +121,7 @@ int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions
   if (!o.video.empty()) ro.threads = 1;  // the recorder follows the first run's cell
   const std::vector<trial::RunRecord> runs = trial::run_jobs(jobs, catalog, ro);
   progress.finish();
+  if (records) *records = runs;
   if (video) {
     video->finish();
     spdlog::info("wrote {} ({} frames)", o.video, video->frames());
@@ -292,8 +294,37 @@ int run_try(const TrialOptions& o, const std::string& command) {
     experiments.push_back(c);
     TrialOptions opts = o;
     if (opts.out.empty()) opts.out = "results/try_" + o.object;
-    const int code = run_and_write(experiments, opts, command, "binpick objects try", catalog);
-    // The object's own record: its picks among all attempts.
+    std::vector<trial::RunRecord> runs;
+    const int code = run_and_write(experiments, opts, command, "binpick objects try", catalog, &runs);
+    // The object's own record: the attempts aimed at it, how they ended.
+    const std::string prefix = o.object + "_";
+    for (const std::string kind : {"alone", "clutter"}) {
+      std::map<std::string, int> outcomes;
+      int aimed = 0, picked = 0, runs_with = 0, runs_picked = 0;
+      for (const auto& run : runs) {
+        if (run.experiment.find("_" + kind + "_") == std::string::npos) continue;
+        ++runs_with;
+        bool got = false;
+        for (const auto& a : run.attempts) {
+          const bool mine = a.target.rfind(prefix, 0) == 0 || a.object.rfind(prefix, 0) == 0;
+          if (!mine) continue;
+          ++aimed;
+          ++outcomes[trial::to_string(a.outcome)];
+          if (a.success() && a.object.rfind(prefix, 0) == 0) {
+            ++picked;
+            got = true;
+          }
+        }
+        runs_picked += got;
+      }
+      std::printf("%s %s: picked in %d of %d runs; %d of %d attempts aimed at it succeeded", o.object.c_str(),
+                  kind.c_str(), runs_picked, runs_with, picked, aimed);
+      std::string reasons;
+      for (const auto& [name, count] : outcomes)
+        if (name != "success") reasons += (reasons.empty() ? "" : ", ") + name + " " + std::to_string(count);
+      std::printf("%s%s\n", reasons.empty() ? "" : "; failures: ", reasons.c_str());
+    }
+    std::printf("pictures: %s/pictures/ (the scene and the first plan of each kind)\n", opts.out.c_str());
     return code;
   });
 }

@@ -290,10 +290,12 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
         rc.attempt = e.attempt;
         rc.limits = e.limits;
         rc.seed = job.run_seed;
+        const int expected = e.scene.objects + 1;
         auto on_attempt = [&](const AttemptRecord& a) {
-          if (options.progress)
-            options.progress->advance(1, e.name + " " + to_string(job.planner) + " #" + std::to_string(job.repeat + 1) +
-                                             ": " + to_string(a.outcome));
+          if (!options.progress) return;
+          if (a.attempt > expected) options.progress->add_total(1);  // more attempts than expected
+          options.progress->advance(1, e.name + " " + to_string(job.planner) + " #" + std::to_string(job.repeat + 1) +
+                                           ": " + to_string(a.outcome));
         };
         std::function<void(const DepthFrame&, const PlanResult&)> first;
         if (options.on_first_plan && job.repeat == 0)
@@ -311,7 +313,7 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
       run.repeat = job.repeat;
       run.scene_seed = job.scene_seed;
       run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (options.progress && static_cast<int>(run.attempts.size()) != e.scene.objects + 1)
+      if (options.progress && static_cast<int>(run.attempts.size()) < e.scene.objects + 1)
         options.progress->add_total(static_cast<int>(run.attempts.size()) - (e.scene.objects + 1));
     }
   };

@@ -7,3 +7,10 @@ target_compile_definitions(cli_tests PRIVATE BINPICK_EXE="$<TARGET_FILE:binpick>
                            BINPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests binpick)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;cli")
+
+# The main job in its quick form (one repeat of 3 objects per experiment):
+# every experiment file loads, runs in the simulated cell and lands in the
+# tables. About 2 minutes on 2 cores.
+add_test(NAME reproduce_quick
+         COMMAND binpick reproduce --quick --threads 2 --out ${CMAKE_BINARY_DIR}/reproduce-quick)
+set_tests_properties(reproduce_quick PROPERTIES LABELS "reproduce" TIMEOUT 1200)
