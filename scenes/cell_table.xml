@@ -4,7 +4,7 @@
      Simulation > Load key puts the arm at its ready pose over the task-space. -->
 <mujoco model="binpick cell (wooden table)">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.002" cone="elliptic" impratio="10" noslip_iterations="2">
+  <option timestep="0.002" cone="elliptic" impratio="10">
     <flag multiccd="enable"/>
   </option>
   <size nconmax="2000" njmax="8000"/>

@@ -8,6 +8,7 @@
 // ring, swept tube, compounds). Each collision part is the convex hull of its
 // part's points; parts overlap ~1 mm where they meet. Mass is the real item's;
 // volume and inertia come from the visual mesh at density = mass / volume.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -461,7 +462,20 @@ std::vector<Spec> specs() {
     arc_profile(p, 0.037, 0.037, 0.0, kPi, 12);
     p.front().r = 0;
     p.back().r = 0;
-    return lathe(p, 24, {0.022, 0.052});
+    Shape s = lathe(p, 24, {0.022, 0.052});
+    // A polyhedral ball balanced on its bottom vertex rolls off it and, with
+    // no noslip pass in the scenes, keeps rolling for seconds. The collision
+    // hull gets a 6 mm flat instead of the pole (within 0.5 mm of the
+    // sphere); the visual mesh keeps its pole.
+    Points& bottom = s.parts.front();
+    bottom.erase(std::remove_if(bottom.begin(), bottom.end(), [](const Vector3d& q) { return q.z() < 1e-9; }),
+                 bottom.end());
+    const int flat = std::min(8, 64 - static_cast<int>(bottom.size()));  // hull vertex budget
+    for (int k = 0; k < flat; ++k) {
+      const double a = 2 * kPi * k / flat;
+      bottom.emplace_back(0.006 * std::cos(a), 0.006 * std::sin(a), 0.0);
+    }
+    return s;
   });
   S("light_bulb", "apc2016", "GE soft white 60 W A19 light bulb", 0.03, 0.5, [] {
     std::vector<RZ> p = {{0, 0}, {0.011, 0}, {0.013, 0.003}, {0.013, 0.03}, {0.015, 0.045}};

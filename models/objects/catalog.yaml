@@ -212,10 +212,10 @@ objects:
     friction: 0.8
     volume_m3: 0.000206185858
     inertia_kg_m2: [7.805305e-05, 7.805305e-05, 7.761119e-05, 0, 0, 0]
-    parts: 3
+    parts: 6
     files:
       visual: "baseball/visual.obj"
-      collision: ["baseball/collision_00.obj", "baseball/collision_01.obj", "baseball/collision_02.obj"]
+      collision: ["baseball/collision_00.obj", "baseball/collision_01.obj", "baseball/collision_02.obj", "baseball/collision_03.obj", "baseball/collision_04.obj", "baseball/collision_05.obj"]
   - name: light_bulb
     category: apc2016
     stands_for: "GE soft white 60 W A19 light bulb"

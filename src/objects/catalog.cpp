@@ -241,7 +241,7 @@ ObjectMjcf object_mjcf(const Catalog& catalog, const CatalogEntry& entry, const 
     char part[32];
     std::snprintf(part, sizeof part, "_part_%02d", static_cast<int>(k));
     s += "  <geom type=\"mesh\" mesh=\"" + prefix + part + "\" friction=\"" + num(entry.friction) +
-         " 0.005 0.0001\" condim=\"6\" group=\"3\"/>\n";
+         " 0.005 0.0001\" condim=\"4\" group=\"3\"/>\n";
   }
   s += "  <geom type=\"mesh\" mesh=\"" + prefix + "_visual\" contype=\"0\" conaffinity=\"0\" group=\"1\" rgba=\"" +
        num(std::round(r * 1000) / 1000) + " " + num(std::round(g * 1000) / 1000) + " " +

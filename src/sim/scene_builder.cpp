@@ -51,12 +51,16 @@ std::string scene_xml(const SceneSpec& spec, const objects::Catalog& catalog) {
   // njmax squared, so this is not made generous; a run that overflows it is
   // told by MuJoCo's contact-full warning, which the trials treat as an error.
   const std::size_t contacts = 200 + 20 * spec.objects.size();
+  // Physics options (README, figures): multiccd, without which a mesh
+  // resting on a box touches at one point and creeps; no noslip pass (it
+  // cost half of a settled pile's step). Object geoms have condim 4; grasps
+  // use the pads' condim 4 and friction (priority 1).
   const std::string env = spec.environment == "bin" ? "red_bin" : "wooden_table";
   std::ostringstream xml;
   xml << "<mujoco model=\"binpick cell (" << spec.environment << ", " << spec.objects.size() << " objects)\">\n"
       << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
       << "  <option timestep=\"" << spec.timestep_s
-      << "\" cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"2\">\n"
+      << "\" cone=\"elliptic\" impratio=\"10\">\n"
       << "    <flag multiccd=\"enable\"/>\n  </option>\n"
       << "  <size nconmax=\"" << contacts << "\" njmax=\"" << 4 * contacts << "\"/>\n"
       << "  <visual>\n    <global offwidth=\"640\" offheight=\"480\"/>\n"

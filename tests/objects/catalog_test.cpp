@@ -151,7 +151,7 @@ TEST(Catalog, ObjectMjcf) {
   EXPECT_NE(m.body.find("<body name=\"obj3\" pos=\"0.1 0.2 0.3\" quat=\"1 0 0 0\">"), std::string::npos) << m.body;
   EXPECT_NE(m.body.find("<freejoint/>"), std::string::npos);
   EXPECT_NE(m.body.find("mass=\"0.1\" fullinertia=\"4.1e-05 4.1e-05 4.1e-05 0 0 0\""), std::string::npos) << m.body;
-  EXPECT_NE(m.body.find("friction=\"0.7 0.005 0.0001\" condim=\"6\" group=\"3\""), std::string::npos);
+  EXPECT_NE(m.body.find("friction=\"0.7 0.005 0.0001\" condim=\"4\" group=\"3\""), std::string::npos);
   EXPECT_NE(m.body.find("contype=\"0\" conaffinity=\"0\" group=\"1\""), std::string::npos);
 }
 
