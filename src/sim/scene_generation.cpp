@@ -179,7 +179,9 @@ void drop_clutter(TrialCell& cell, const std::vector<Footprint>& fp, const Eigen
     // Let the layer fall and settle, holding the others where they wait.
     const double dt = m->opt.timestep;
     int calm = 0;
-    for (double t = 0; t < config.settle_timeout_s && calm < 50; t += dt) {
+    // A layer only has to land before the next falls on it (0.6 s at most);
+    // the whole pile settles at the end.
+    for (double t = 0; t < std::min(0.6, config.settle_timeout_s) && calm < 50; t += dt) {
       cell.sim_arm().step();
       for (std::size_t i : waiting) set_free_pose(m, d, bodies[i], parking(i), Eigen::Quaterniond::Identity());
       calm = (t > 0.2 && cell.max_object_speed() < 4 * config.rest_speed_m_s) ? calm + 1 : 0;

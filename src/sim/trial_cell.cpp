@@ -228,7 +228,7 @@ void TrialCell::wait_still() {
   for (double t = 0; t < 0.5; t += dt) {
     double fastest = 0.0;
     for (int dof : arm_dofs_) fastest = std::max(fastest, std::abs(data_->qvel[dof]));
-    if (fastest < 0.01) return;
+    if (fastest < 0.05) return;
     step();
   }
 }

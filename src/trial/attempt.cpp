@@ -79,6 +79,7 @@ GraspMotion grasp_motion(const Grasp& grasp, const AttemptConfig& config, const 
   p.z() = std::max(p.z(), workspace.floor_z_m + config.floor_clearance_m);
   m.grasp.linear() = R;
   m.grasp.translation() = p;
+  m.finger_depth_m = grasp.centre_world_m.z() - p.z();
   m.pre_grasp = m.grasp;
   m.pre_grasp.translation() -= config.approach_height_m * z;
   m.pre_grasp.translation().z() =
@@ -237,9 +238,9 @@ AttemptRecord run_attempt(Cell& cell, const AttemptPlan& attempt_plan, const Att
     return finish(Outcome::kUnreachable, "the straight descent leaves the arm's reach");
   if (down == MotionStatus::kContact) {
     const double short_m = cell.arm->tcp().translation().z() - motion.grasp.translation().z();
-    // Stopped on the bin or the table, or on an object well above the grasp
-    // depth: the fingers cannot reach around anything.
-    if (contact.with_environment || short_m > config.min_finger_depth_m) {
+    // Stopped on the bin or the table, or on an object before the fingertips
+    // passed the palm point: the fingers cannot reach around anything.
+    if (contact.with_environment || short_m >= motion.finger_depth_m) {
       std::ostringstream s;
       s.setf(std::ios::fixed);
       s.precision(3);

@@ -80,7 +80,8 @@ json jnumber(double v) { return std::isfinite(v) ? json(v) : json(); }
 
 std::vector<std::string> attempt_header(bool with_timing) {
   std::vector<std::string> h = {"experiment", "planner", "repeat",     "scene_seed", "attempt",
-                                "seed",       "outcome", "reason",     "object",     "score",
+                                "seed",       "outcome", "reason",     "target",     "object",
+                                "rank",       "score",
                                 "grasp_x_m",  "grasp_y_m", "grasp_z_m", "yaw_rad",   "opening_m",
                                 "knocked_out", "remaining"};
   if (with_timing) {
@@ -103,7 +104,9 @@ std::vector<std::string> attempt_fields(const RunRecord& run, const AttemptRecor
                                 std::to_string(a.seed),
                                 to_string(a.outcome),
                                 a.reason,
+                                a.target,
                                 a.object,
+                                std::to_string(a.rank),
                                 fixed(a.score, 4),
                                 fixed(a.grasp_position_m.x(), 6),
                                 fixed(a.grasp_position_m.y(), 6),
@@ -484,7 +487,9 @@ std::string attempts_jsonl(const ReportProvenance& provenance, const std::vector
                    {"seed", a.seed},
                    {"outcome", to_string(a.outcome)},
                    {"reason", a.reason},
+                   {"target", a.target},
                    {"object", a.object},
+                   {"rank", a.rank},
                    {"score", jnumber(a.score)},
                    {"grasp_position_m",
                     json::array({jnumber(a.grasp_position_m.x()), jnumber(a.grasp_position_m.y()),

@@ -113,9 +113,9 @@ TEST(AttemptsCsv, StartsWithProvenanceThenTheColumns) {
   EXPECT_EQ(lines[0], "# binpick 0.1.0 commit abc1234 command binpick trial --experiments paper.yaml");
   EXPECT_EQ(lines[1], R"(# configuration: {"experiments":[{"name":"t1","seed":42}]})");
   EXPECT_EQ(lines[2],
-            "experiment,planner,repeat,scene_seed,attempt,seed,outcome,reason,object,score,grasp_x_m,grasp_y_m,"
+            "experiment,planner,repeat,scene_seed,attempt,seed,outcome,reason,target,object,rank,score,grasp_x_m,grasp_y_m,"
             "grasp_z_m,yaw_rad,opening_m,knocked_out,remaining,plan_ms,render_ms,attempt_ms,sim_time_s");
-  EXPECT_EQ(lines[3], "t1,gdi,0,1000,1,78,success,,box_1,0.9877,0.123457,0.000000,0.050000,1.570796,0.085000,0,1,"
+  EXPECT_EQ(lines[3], "t1,gdi,0,1000,1,78,success,,,box_1,0,0.9877,0.123457,0.000000,0.050000,1.570796,0.085000,0,1,"
                       "12.3,9.5,1500.1,4.250");
 }
 
@@ -126,12 +126,12 @@ TEST(AttemptsCsv, QuotesFieldsWithCommasQuotesAndLineBreaks) {
   run.experiment = "#hash";
   const auto lines = lines_of(attempts_csv(provenance(), {run}));
   ASSERT_GE(lines.size(), 5u);
-  EXPECT_EQ(lines[3].rfind("\"#hash\",gdi,0,1000,1,78,unreachable,\"no IK for \"\"pre-grasp\"\", waypoint 2\","
+  EXPECT_EQ(lines[3].rfind("\"#hash\",gdi,0,1000,1,78,unreachable,\"no IK for \"\"pre-grasp\"\", waypoint 2\",,"
                            "\"line",
                            0),
             0u)
       << lines[3];
-  EXPECT_EQ(lines[4].rfind("break\",0.9877,", 0), 0u) << lines[4];
+  EXPECT_EQ(lines[4].rfind("break\",0,0.9877,", 0), 0u) << lines[4];
 }
 
 TEST(AttemptsCsv, ProvenanceCommentsStayOnOneLine) {
@@ -203,9 +203,9 @@ TEST(Fingerprint, LeavesOutTimingAndProvenance) {
   const auto lines = lines_of(attempts_fingerprint({a}));
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_EQ(lines[0],
-            "experiment,planner,repeat,scene_seed,attempt,seed,outcome,reason,object,score,grasp_x_m,grasp_y_m,"
+            "experiment,planner,repeat,scene_seed,attempt,seed,outcome,reason,target,object,rank,score,grasp_x_m,grasp_y_m,"
             "grasp_z_m,yaw_rad,opening_m,knocked_out,remaining,sim_time_s");
-  EXPECT_EQ(lines[2], "t1,gdi,0,1000,2,79,slipped,lost while lifting,,0.9877,0.123457,0.000000,0.050000,1.570796,"
+  EXPECT_EQ(lines[2], "t1,gdi,0,1000,2,79,slipped,lost while lifting,,,0,0.9877,0.123457,0.000000,0.050000,1.570796,"
                       "0.085000,0,1,4.250");
   // A different outcome changes it.
   b.attempts[1].outcome = Outcome::kCollision;

@@ -22,9 +22,9 @@ namespace binpick::sim {
 
 struct TrialCellConfig {
   ArmLimits limits{3.14, 6.0};        ///< joint moves
-  double linear_speed_m_s = 0.3;      ///< straight TCP moves (descent, lift), (0, 2]
+  double linear_speed_m_s = 0.5;      ///< straight TCP moves (descent, lift), peak 1.875x this, (0, 2]
   double gripper_timeout_s = 1.0;     ///< longest wait for the fingers to stop after the command arrives, (0, 10]
-  double gripper_speed_m_s = 0.1;     ///< how fast the opening changes, [0.02, 0.15] (2F-85: 20-150 mm/s)
+  double gripper_speed_m_s = 0.15;    ///< how fast the opening changes, [0.02, 0.15] (2F-85: 20-150 mm/s)
   double holding_min_opening_m = 0.002;  ///< closed wider than this = "holding", [0, 0.085]
   synth::KinectNoiseConfig noise;     ///< the depth camera's noise (Kinect V1 by default)
   std::uint64_t noise_seed = 0;       ///< frame k uses derive(noise_seed, k)
@@ -134,7 +134,7 @@ struct SceneGenConfig {
   std::vector<std::string> pool;     ///< catalogue names to draw from; empty: the whole catalogue
   bool keep_first = false;           ///< always draw pool[0] (the object being tried)
   double rest_speed_m_s = 0.005;     ///< at rest below this
-  double settle_timeout_s = 4.0;
+  double settle_timeout_s = 3.0;     ///< longest settle of the whole scene [s] (a rolling cylinder never rests)
   int max_redrops = 3;               ///< rounds of dropping again the objects that left the task-space
   int max_tries = 5;                 ///< scenes tried (seeds derived from the seed) before giving up, [1, 100]
   /// Draw only objects whose middle dimension is at most this [m] (they fit

@@ -26,7 +26,11 @@ struct AttemptConfig {
   bool open_fully = true;            ///< open to the full stroke before the descent (else the planned opening + margin)
   double opening_margin_m = 0.02;    ///< open this much wider than the planned opening, [0, 0.1]
   double max_opening_m = 0.085;      ///< the gripper's stroke [m], (0, 1]
-  double descent_force_limit_n = 30; ///< guarded descent stops above this contact force, (0, 1000]
+  /// The guarded descent stops above this contact force, (0, 1000]. Stopped
+  /// on the bin or the table: a collision. Stopped on an object with the
+  /// fingertips still above the palm point: a collision (the fingers landed
+  /// on it); deeper, the gripper closes where it stopped.
+  double descent_force_limit_n = 60;
   double floor_clearance_m = 0.008;  ///< lowest TCP height above the floor, [0, 0.1]
   double wall_clearance_m = 0.005;   ///< footprint kept this far inside the walls, [0, 0.1]
   double finger_thickness_m = 0.012; ///< finger extent along the closing direction, (0, 0.05]
@@ -77,6 +81,7 @@ struct GraspMotion {
   Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d lift = Eigen::Isometry3d::Identity();
   double opening_m = 0.0;
+  double finger_depth_m = 0.0;  ///< how far the TCP goes below the palm point
 };
 /// Waypoints for `grasp`: the TCP goes to the palm point plus the finger depth
 /// (at least min_finger_depth_m), never below floor_clearance_m; its yaw is

@@ -43,7 +43,7 @@ struct ReportProvenance {
 
 /// attempts.csv: one line per attempt of every run, in run order.
 /// Columns: experiment, planner, repeat, scene_seed, attempt, seed, outcome,
-/// reason, object, score, grasp x y z [m], yaw [rad], opening [m],
+/// reason, target, object, rank, score, grasp x y z [m], yaw [rad], opening [m],
 /// knocked_out, remaining, plan_ms, render_ms, attempt_ms, sim_time_s.
 /// Timing columns are wall times and differ between machines; everything
 /// else is a function of the seeds.
