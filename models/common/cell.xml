@@ -32,7 +32,8 @@
       <geom name="drop_wall_y0" type="box" pos="0 -0.125 0.06" size="0.16 0.005 0.06" material="drop_box"/>
       <geom name="drop_wall_y1" type="box" pos="0 0.125 0.06" size="0.16 0.005 0.06" material="drop_box"/>
       <geom name="drop_stand" type="box" pos="0 0 -0.3" size="0.12 0.1 0.25" material="pedestal"/>
-      <site name="drop_zone" type="box" pos="0 0 0.06" size="0.15 0.12 0.06" rgba="0 0 0 0"/>
+      <!-- The zone an object must end in: the box and what piles up in it. -->
+      <site name="drop_zone" type="box" pos="0 0 0.1" size="0.15 0.12 0.1" rgba="0 0 0 0"/>
     </body>
   </worldbody>
 </mujoco>

@@ -47,10 +47,10 @@ std::string scene_xml(const SceneSpec& spec, const objects::Catalog& catalog) {
     bodies << mjcf.body;
   }
   // Room for every object resting on others and on the floor, and the arm:
-  // about 20 contacts an object. MuJoCo 2.2.2 sizes some solver arrays by
+  // about 30 contacts an object (multiccd gives a resting mesh several). MuJoCo 2.2.2 sizes some solver arrays by
   // njmax squared, so this is not made generous; a run that overflows it is
   // told by MuJoCo's contact-full warning, which the trials treat as an error.
-  const std::size_t contacts = 200 + 20 * spec.objects.size();
+  const std::size_t contacts = 200 + 30 * spec.objects.size();
   // Physics options (README, figures): multiccd, without which a mesh
   // resting on a box touches at one point and creeps; no noslip pass (it
   // cost half of a settled pile's step). Object geoms have condim 4; grasps

@@ -291,7 +291,7 @@ std::unique_ptr<TrialCell> generate_once(const SceneGenConfig& config, const obj
   mj_forward(m, d);
   if (const std::string inside = cell->penetrations(0.005); !inside.empty())
     throw SceneError("objects start inside each other: " + inside);
-  if (d->ncon > m->nconmax / 2)
+  if (d->ncon > m->nconmax * 3 / 4)
     throw SceneError("the contact buffer is too small for the pile: " + std::to_string(d->ncon) + " contacts of " +
                      std::to_string(m->nconmax));
   if (const std::string f = cell->failure(); !f.empty()) throw SceneError("while settling: " + f);

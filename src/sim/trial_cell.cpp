@@ -13,7 +13,7 @@ namespace {
 
 constexpr int kWidth = 640;
 constexpr int kHeight = 480;
-constexpr double kHomeHeight_m = 0.25;  // TCP above the drop zone's centre
+constexpr double kHomeHeight_m = 0.18;  // TCP above the drop zone's top
 
 // MuJoCo's warnings are read from mjData's counters; printing them from the
 // global handler would only interleave threads' output.
