@@ -85,6 +85,12 @@ std::string picture_name(const trial::RunJob& job) {
 int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions& o, const std::string& command,
                   const std::string& who, const objects::Catalog& catalog,
                   std::vector<trial::RunRecord>* records = nullptr) {
+  // Bad input is found before anything runs or is written.
+  for (const auto& e : experiments)
+    for (const auto& name : e.scene.pool)
+      if (!catalog.find(name))
+        throw io::InputError(e.source.empty() ? e.name : e.source,
+                             "pool: no object '" + name + "' in the catalogue " + catalog.folder);
   const std::vector<trial::RunJob> jobs = trial::make_jobs(experiments);
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   spdlog::info("{}: {} experiment(s), {} run(s), {} thread(s), results to {}", who, experiments.size(), jobs.size(),

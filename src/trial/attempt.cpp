@@ -84,7 +84,15 @@ GraspMotion grasp_motion(const Grasp& grasp, const AttemptConfig& config, const 
   m.pre_grasp.translation() -= config.approach_height_m * z;
   m.pre_grasp.translation().z() =
       std::max(m.pre_grasp.translation().z(), workspace.floor_z_m + config.lift_height_m);
+  // Lift high enough that the object, hanging below the fingers by up to its
+  // height above the floor (the palm point's), clears the bin's rim on the
+  // way to the drop box.
   m.lift = m.pre_grasp;
+  if (workspace.walls) {
+    const double hanging = grasp.centre_world_m.z() - workspace.floor_z_m;
+    m.lift.translation().z() = std::max(m.lift.translation().z(),
+                                        workspace.floor_z_m + workspace.wall_height_m + hanging + 0.05);
+  }
   m.opening_m = config.open_fully ? config.max_opening_m
                                  : std::min(grasp.opening_m + config.opening_margin_m, config.max_opening_m);
   return m;

@@ -421,3 +421,69 @@ TEST_F(Cli, ImportRefusesTheBuiltInSet) {
 }
 
 }  // namespace
+
+namespace {
+
+// A small experiment file: `extra` replaces or adds lines.
+std::string experiment_yaml(const std::string& name, const std::string& extra) {
+  return "name: " + name +
+         "\ntable: II\nlabel: Seperated(Wood)\nenvironment: table\narrangement: separated\nobjects: 2\n"
+         "planners: [gdi]\nrepeats: 1\nseed: 4\nk: {per_object: true}\n"
+         "pool: {names: [soap_bar, baseball, dry_erase_eraser]}\n"
+         "plan:\n  gripper: {max_finger_depth_m: 0.04}\n" +
+         extra;
+}
+
+}  // namespace
+
+TEST_F(Cli, TrialRunsAnExperimentFileAndWritesItsResults) {
+  write("sep2.yaml", experiment_yaml("sep2", "paper: {not: 15, op: 15, mt: 15, alpha: 100, beta: 100}\n"));
+  const Outcome r = run("trial --experiment " + path("sep2.yaml") + " --threads 1 --out " + path("out"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"tables.md", "attempts.csv", "attempts.jsonl", "runs.csv", "experiments.json",
+                        "pictures/sep2__gdi.png", "pictures/sep2__scene.png"})
+    EXPECT_TRUE(fs::exists(path("out/") + f)) << f;
+  const std::string tables = slurp(path("out/tables.md"));
+  EXPECT_NE(tables.find("Table II"), std::string::npos);
+  EXPECT_NE(tables.find("| Seperated(Wood) | paper"), std::string::npos) << tables;
+  const std::string csv = slurp(path("out/attempts.csv"));
+  EXPECT_EQ(csv.rfind("# binpick ", 0), 0u);           // provenance first
+  EXPECT_NE(csv.find("sep2,gdi,0,"), std::string::npos);  // attempts logged
+  EXPECT_NE(r.out.find("sep2"), std::string::npos);
+}
+
+TEST_F(Cli, TrialRejectsBadExperimentsAndWritesNothing) {
+  expect_bad_input("trial --experiment " + path("missing.yaml"), "missing.yaml", "no such experiment file");
+  write("typo.yaml", experiment_yaml("typo", "repeets: 3\n"));
+  expect_bad_input("trial --experiment " + path("typo.yaml"), "typo.yaml", "repeets");
+  write("range.yaml", experiment_yaml("range", "limits: {max_consecutive_failures: 0}\n"));
+  expect_bad_input("trial --experiment " + path("range.yaml"), "range.yaml", "max_consecutive_failures");
+  write("broken.yaml", std::string("name: broken\nobjects: [3\n"));
+  expect_bad_input("trial --experiment " + path("broken.yaml"), "broken.yaml", "malformed YAML");
+  write("pool.yaml", experiment_yaml("pool", "").replace(experiment_yaml("pool", "").find("soap_bar"), 8, "no_such"));
+  expect_bad_input("trial --experiment " + path("pool.yaml"), "pool.yaml", "no object 'no_such'");
+  write("env.yaml", experiment_yaml("env", "").replace(experiment_yaml("env", "").find("table\narr"), 5, "shelf"));
+  expect_bad_input("trial --experiment " + path("env.yaml"), "env.yaml", "environment");
+}
+
+TEST_F(Cli, ObjectsTryRunsAnImportedMesh) {
+  write("block.obj", shapes::obj(shapes::box(Eigen::Vector3d(0.04, 0.05, 0.06))));
+  Outcome r = run("objects import " + path("block.obj") + " --name my_block --mass 0.2 --out " + path("user"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run("objects try my_block --catalog " + path("user") + " --attempts 1 --clutter 2 --threads 2 --out " +
+          path("try"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("my_block alone: picked in"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("my_block clutter: picked in"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(path("try/tables.md")));
+  EXPECT_TRUE(fs::exists(path("try/pictures/try_my_block_alone_table__scene.png")));
+  // Every run had the block in it.
+  const std::string csv = slurp(path("try/runs.csv"));
+  const std::string rows = csv.substr(csv.find("wall_s\n") + 7);  // after the column header
+  EXPECT_EQ(rows.find(",error,"), std::string::npos) << csv;
+  EXPECT_NE(rows.find("try_my_block_clutter_bin,gdi,0,"), std::string::npos) << csv;
+  r = run("objects try no_such_object --catalog " + path("user") + " --out " + path("try2"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("no object 'no_such_object'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("try2")));
+}

@@ -21,7 +21,8 @@ namespace binpick::trial {
 /// The motion of an attempt, in metres, newtons and seconds.
 struct AttemptConfig {
   double approach_height_m = 0.12;   ///< pre-grasp: this far above the grasp along -approach, [0.02, 0.5]
-  double lift_height_m = 0.30;       ///< lift the TCP to this height above the floor, [0.05, 1]
+  double lift_height_m = 0.30;       ///< lift the TCP at least to this height above the floor, [0.05, 1];
+                                     ///< in a bin also until an object hanging from the fingers clears the rim
   double grip_force_n = 100.0;       ///< [20, 235]; the 2F-85's range
   bool open_fully = true;            ///< open to the full stroke before the descent (else the planned opening + margin)
   double opening_margin_m = 0.02;    ///< open this much wider than the planned opening, [0, 0.1]
