@@ -54,6 +54,10 @@ SimArm::SimArm(mjModel* model, mjData* data, robot::ArmModel arm) : m_(model), d
     joint_qpos_[i] = m_->jnt_qposadr[joint];
     joint_dof_[i] = m_->jnt_dofadr[joint];
     actuator_[i] = require_id(m_, mjOBJ_ACTUATOR, kActuators[i]);
+    // A PD servo: force = kp (ctrl - q) - kv qdot (gainprm kp, biasprm 0 -kp -kv).
+    const double kp = m_->actuator_gainprm[mjNGAIN * actuator_[i]];
+    const double kv = -m_->actuator_biasprm[mjNBIAS * actuator_[i] + 2];
+    lead_s_[i] = kp > 0 ? kv / kp : 0.0;
   }
   gripper_actuator_ = require_id(m_, mjOBJ_ACTUATOR, "gripper");
   finger_qpos_[0] = m_->jnt_qposadr[require_id(m_, mjOBJ_JOINT, "finger_left")];
@@ -80,8 +84,8 @@ void SimArm::set_joints(const robot::Joints& q) {
   mj_forward(m_, d_);
 }
 
-void SimArm::set_target(const robot::Joints& q) {
-  for (int i = 0; i < robot::kNumJoints; ++i) d_->ctrl[actuator_[i]] = q[i];
+void SimArm::set_target(const robot::Joints& q, const robot::Joints& qdot) {
+  for (int i = 0; i < robot::kNumJoints; ++i) d_->ctrl[actuator_[i]] = q[i] + lead_s_[i] * qdot[i];
 }
 
 Eigen::Isometry3d SimArm::tcp() const { return site_pose(m_, d_, tcp_site_); }
@@ -114,7 +118,8 @@ void SimArm::move_to(const robot::Joints& q, const ArmLimits& limits, const std:
   for (int k = 1; k <= steps; ++k) {
     const double s = std::min(1.0, k * dt / duration);
     const double blend = s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
-    for (int i = 0; i < robot::kNumJoints; ++i) d_->ctrl[actuator_[i]] = start[i] + blend * (q[i] - start[i]);
+    const double rate = s < 1.0 ? 30.0 * s * s * (1.0 - s) * (1.0 - s) / duration : 0.0;  // d blend / dt
+    set_target(start + blend * (q - start), rate * (q - start));
     step();
     if (each_step) each_step();
   }

@@ -243,6 +243,7 @@ trial::MotionStatus TrialCell::move_linear(const Eigen::Isometry3d& X_world_tcp,
   const double dt = model_->opt.timestep;
   const int steps = static_cast<int>(std::ceil(duration / dt));
   const bool guarded = std::isfinite(force_limit_n);
+  robot::Joints last_q = arm_->joints();
   for (int k = 1; k <= steps; ++k) {
     const double s = minimum_jerk(std::min(1.0, k * dt / duration));
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -253,7 +254,8 @@ trial::MotionStatus TrialCell::move_linear(const Eigen::Isometry3d& X_world_tcp,
       arm_->hold();
       return trial::MotionStatus::kUnreachable;
     }
-    arm_->set_target(*q);
+    arm_->set_target(*q, k > 1 ? robot::Joints((*q - last_q) / dt) : robot::Joints::Zero());
+    last_q = *q;
     step();
     if (!guarded) continue;
     // The contact force on the gripper and the arm, against the environment

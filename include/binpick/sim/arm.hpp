@@ -48,8 +48,11 @@ class SimArm {
   /// Moves to q along a minimum-jerk path timed by `limits`, stepping the
   /// physics; `each_step` runs after every step.
   void move_to(const robot::Joints& q, const ArmLimits& limits, const std::function<void()>& each_step = {});
-  /// Aims the servos at q (no stepping): for motions driven step by step.
-  void set_target(const robot::Joints& q);
+  /// Aims the servos at q moving at qdot (no stepping): for motions driven
+  /// step by step. The velocity is fed forward (the target leads by
+  /// kv / kp x qdot), so the servos' damping does not make the arm lag the
+  /// path, as a UR's controller does not.
+  void set_target(const robot::Joints& q, const robot::Joints& qdot = robot::Joints::Zero());
   /// Aims the servos where the joints are now (stops a motion).
   void hold() { set_target(joints()); }
   /// Steps the physics for `seconds` with the servos held.
@@ -73,6 +76,7 @@ class SimArm {
   int joint_qpos_[robot::kNumJoints];
   int joint_dof_[robot::kNumJoints];
   int actuator_[robot::kNumJoints];
+  double lead_s_[robot::kNumJoints];  ///< kv / kp of each servo
   int gripper_actuator_;
   int finger_qpos_[2];
   int tcp_site_;
