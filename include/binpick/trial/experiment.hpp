@@ -1,7 +1,7 @@
 // Experiments: one YAML file each under scenes/experiments/, run as
 // clear-the-bin runs in the simulated cell, on every core.
 //
-//   name: table1_clutter_red_11          # [a-z0-9_]+, the file's stem
+//   name: table1_1_clutter_red_11        # [a-z0-9_]+, the file's stem
 //   title: "Table I row 1: clutter in the red bin, 11 objects"
 //   table: I                             # I | II | III | extra
 //   label: Clutter(Red)                  # the paper's "Environment" column

@@ -24,7 +24,7 @@ struct PaperRow {
 
 /// What one experiment is, for the tables.
 struct ExperimentSummaryInput {
-  std::string name;         ///< e.g. "table1_clutter_red_11"
+  std::string name;         ///< e.g. "table1_1_clutter_red_11"
   std::string table;        ///< "I", "II" or "III"
   std::string label;        ///< the paper's environment column, e.g. "Clutter(Red)"
   std::string arrangement;  ///< "clutter" or "separated"

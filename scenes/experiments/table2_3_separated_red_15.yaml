@@ -1,14 +1,14 @@
-# Table II row 2: separated on the wooden table, 15 objects (Pharswan et al., Table II).
-name: table2_separated_wood_15
-title: "Table II row 2: separated on the wooden table, 15 objects"
+# Table II row 3: separated in the red bin, 15 objects (Pharswan et al., Table II).
+name: table2_3_separated_red_15
+title: "Table II row 3: separated in the red bin, 15 objects"
 table: II
-label: Seperated(Wood)
-environment: table
+label: Seperated(Red)
+environment: bin
 arrangement: separated
 objects: 15
 planners: [gdi]
-seed: 202
-paper: {not: 15, op: 15, mt: 15, alpha: 100, beta: 100}
+seed: 203
+paper: {not: 15, op: 14, mt: 16, alpha: 93.33, beta: 93.75}
 k: {per_object: true}         # the paper: K = the objects present when separated
 repeats: 2
 pool:

@@ -1,15 +1,15 @@
-# Table II row 1: separated in the red bin, 15 objects (Pharswan et al., Table II).
-name: table2_separated_red_15a
-title: "Table II row 1: separated in the red bin, 15 objects"
-table: II
-label: Seperated(Red)
+# Table I row 1: clutter in the red bin, 11 objects (Pharswan et al., Table I).
+name: table1_1_clutter_red_11
+title: "Table I row 1: clutter in the red bin, 11 objects"
+table: I
+label: Clutter(Red)
 environment: bin
-arrangement: separated
-objects: 15
+arrangement: clutter
+objects: 11
 planners: [gdi]
-seed: 201
-paper: {not: 15, op: 14, mt: 16, alpha: 93.33, beta: 93.75}
-k: {per_object: true}         # the paper: K = the objects present when separated
+seed: 101
+paper: {not: 11, op: 10, mt: 12, alpha: 90.9, beta: 91.67}
+k: {min: 6, max: 12}          # the paper: 6 to 12 in clutter, whatever the count
 repeats: 2
 pool:
   # Objects an 85 mm two-finger gripper can hold from above in their

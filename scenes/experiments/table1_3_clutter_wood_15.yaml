@@ -1,5 +1,5 @@
 # Table I row 3: clutter on the wooden table, 15 objects (Pharswan et al., Table I).
-name: table1_clutter_wood_15a
+name: table1_3_clutter_wood_15
 title: "Table I row 3: clutter on the wooden table, 15 objects"
 table: I
 label: Clutter(Wood)

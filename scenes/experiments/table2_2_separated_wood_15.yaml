@@ -1,15 +1,15 @@
-# Table I row 5: clutter in the red bin, 10 objects (Pharswan et al., Table I).
-name: table1_clutter_red_10
-title: "Table I row 5: clutter in the red bin, 10 objects"
-table: I
-label: Clutter(Red)
-environment: bin
-arrangement: clutter
-objects: 10
+# Table II row 2: separated on the wooden table, 15 objects (Pharswan et al., Table II).
+name: table2_2_separated_wood_15
+title: "Table II row 2: separated on the wooden table, 15 objects"
+table: II
+label: Seperated(Wood)
+environment: table
+arrangement: separated
+objects: 15
 planners: [gdi]
-seed: 105
-paper: {not: 10, op: 8, mt: 13, alpha: 80, beta: 76.92}
-k: {min: 6, max: 12}          # the paper: 6 to 12 in clutter, whatever the count
+seed: 202
+paper: {not: 15, op: 15, mt: 15, alpha: 100, beta: 100}
+k: {per_object: true}         # the paper: K = the objects present when separated
 repeats: 2
 pool:
   # Objects an 85 mm two-finger gripper can hold from above in their

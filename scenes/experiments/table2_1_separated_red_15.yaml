@@ -1,15 +1,15 @@
-# Table I row 2: clutter on the wooden table, 20 objects (Pharswan et al., Table I).
-name: table1_clutter_wood_20
-title: "Table I row 2: clutter on the wooden table, 20 objects"
-table: I
-label: Clutter(Wood)
-environment: table
-arrangement: clutter
-objects: 20
+# Table II row 1: separated in the red bin, 15 objects (Pharswan et al., Table II).
+name: table2_1_separated_red_15
+title: "Table II row 1: separated in the red bin, 15 objects"
+table: II
+label: Seperated(Red)
+environment: bin
+arrangement: separated
+objects: 15
 planners: [gdi]
-seed: 102
-paper: {not: 20, op: 18, mt: 22, alpha: 90, beta: 90.9}
-k: {min: 6, max: 12}          # the paper: 6 to 12 in clutter, whatever the count
+seed: 201
+paper: {not: 15, op: 14, mt: 16, alpha: 93.33, beta: 93.75}
+k: {per_object: true}         # the paper: K = the objects present when separated
 repeats: 2
 pool:
   # Objects an 85 mm two-finger gripper can hold from above in their

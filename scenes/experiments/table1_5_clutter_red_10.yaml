@@ -1,14 +1,14 @@
-# Table I row 1: clutter in the red bin, 11 objects (Pharswan et al., Table I).
-name: table1_clutter_red_11
-title: "Table I row 1: clutter in the red bin, 11 objects"
+# Table I row 5: clutter in the red bin, 10 objects (Pharswan et al., Table I).
+name: table1_5_clutter_red_10
+title: "Table I row 5: clutter in the red bin, 10 objects"
 table: I
 label: Clutter(Red)
 environment: bin
 arrangement: clutter
-objects: 11
+objects: 10
 planners: [gdi]
-seed: 101
-paper: {not: 11, op: 10, mt: 12, alpha: 90.9, beta: 91.67}
+seed: 105
+paper: {not: 10, op: 8, mt: 13, alpha: 80, beta: 76.92}
 k: {min: 6, max: 12}          # the paper: 6 to 12 in clutter, whatever the count
 repeats: 2
 pool:
