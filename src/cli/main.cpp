@@ -30,8 +30,9 @@ int main(int argc, char** argv) {
   spdlog::set_pattern("binpick: %v");
 
   CLI::App app{"binpick: a physics-simulated bin-picking benchmark. Plans grasps on depth images with the "
-               "training-free GDI method (Pharswan et al.) or its baselines, and renders the simulated UR5 "
-               "cell's Kinect V1.\nExit codes: 0 success, 1 no grasp found, 2 bad input or usage.",
+               "training-free GDI method (Pharswan et al.) or its baselines, renders the simulated UR5 "
+               "cell's Kinect V1, manages and imports objects, and runs clear-the-bin trials that reproduce "
+               "the paper's Tables I-III (binpick reproduce).\nExit codes: 0 success, 1 no grasp found, 2 bad input or usage.",
                "binpick"};
   app.set_version_flag("--version", std::string("binpick ") + binpick::kVersion + " (commit " +
                                         binpick::kGitCommit + ")");

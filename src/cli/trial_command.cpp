@@ -368,8 +368,8 @@ void add_trial_commands(CLI::App& app, const std::string& command, std::function
       "reproduce", "Run every experiment of scenes/experiments (the paper's Tables I-III) and write results/ "
                    "with the paper's numbers beside binpick's. --quick: one repeat of 3 objects each (CI).");
   rp->add_flag("--quick", r->quick, "One repeat, at most 3 objects per experiment");
-  rp->add_option("--out", r->out, "Output folder")->capture_default_str();
   r->out = "results";
+  rp->add_option("--out", r->out, "Output folder")->capture_default_str();
   common_options(rp, *r);
   rp->callback([&run, r, command] { run = [r, command] { return run_reproduce(*r, command); }; });
 }
