@@ -6,7 +6,7 @@ target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(cli_tests PRIVATE BINPICK_EXE="$<TARGET_FILE:binpick>"
                            BINPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests binpick)
-gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;cli")
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)  # one label: gtest_discover_tests flattens a list
 
 # The main job in its quick form (one repeat of 3 objects per experiment):
 # every experiment file loads, runs in the simulated cell and lands in the
