@@ -10,7 +10,7 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)  # on
 
 # The main job in its quick form (one repeat of 3 objects per experiment):
 # every experiment file loads, runs in the simulated cell and lands in the
-# tables. About 2 minutes on 2 cores.
+# tables. About 30 s on 2 cores.
 add_test(NAME reproduce_quick
          COMMAND binpick reproduce --quick --threads 2 --out ${CMAKE_BINARY_DIR}/reproduce-quick)
 set_tests_properties(reproduce_quick PROPERTIES LABELS "reproduce" TIMEOUT 1200)
