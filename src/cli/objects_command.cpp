@@ -45,8 +45,7 @@ std::string catalog_path(const ObjectsOptions& o) {
   if (o.user && !o.catalog.empty()) throw std::runtime_error("--user and --catalog: give one of them");
   std::string path = o.user ? objects::default_user_objects_folder() : o.catalog;
   if (path.empty()) return objects::builtin_catalog_path(sim::data_dir());
-  if (o.user || std::filesystem::is_directory(path)) path = (std::filesystem::path(path) / "catalog.yaml").string();
-  return path;
+  return o.user ? (std::filesystem::path(path) / "catalog.yaml").string() : objects::catalog_file(path);
 }
 
 objects::Catalog load(const ObjectsOptions& o) { return objects::read_catalog(catalog_path(o)); }

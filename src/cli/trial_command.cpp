@@ -198,8 +198,7 @@ int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions
 
 objects::Catalog load_catalog(const std::string& path) {
   if (path.empty()) return objects::read_catalog(objects::builtin_catalog_path(sim::data_dir()));
-  if (fs::is_directory(path)) return objects::read_catalog((fs::path(path) / "catalog.yaml").string());
-  return objects::read_catalog(path);
+  return objects::read_catalog(objects::catalog_file(path));
 }
 
 int guarded(const std::string& who, const std::function<int()>& body) {

@@ -209,6 +209,12 @@ std::string catalog_yaml(const Catalog& catalog) {
   return s;
 }
 
+std::string catalog_file(const std::string& file_or_folder) {
+  if (std::filesystem::is_directory(file_or_folder))
+    return (std::filesystem::path(file_or_folder) / "catalog.yaml").string();
+  return file_or_folder;
+}
+
 std::string builtin_catalog_path(const std::string& data_dir) { return data_dir + "/models/objects/catalog.yaml"; }
 
 ObjectMjcf object_mjcf(const Catalog& catalog, const CatalogEntry& entry, const std::string& prefix,

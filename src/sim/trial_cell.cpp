@@ -261,7 +261,7 @@ trial::MotionStatus TrialCell::move_linear(const Eigen::Isometry3d& X_world_tcp,
     // The contact force on the gripper and the arm, against the environment
     // and against objects.
     double env = 0.0, obj = 0.0;
-    std::string env_what, obj_what;
+    int env_contact = -1, obj_contact = -1;  // the last of each kind, named when the move stops
     for (int i = 0; i < data_->ncon; ++i) {
       const mjContact& c = data_->contact[i];
       const Part a = geom_part_[static_cast<std::size_t>(c.geom1)];
@@ -269,18 +269,14 @@ trial::MotionStatus TrialCell::move_linear(const Eigen::Isometry3d& X_world_tcp,
       const bool robot_a = a != Part::kEnvironment && a != Part::kObject;
       const bool robot_b = b != Part::kEnvironment && b != Part::kObject;
       if (robot_a == robot_b) continue;
-      const int other = robot_a ? c.geom2 : c.geom1;
-      const int mine = robot_a ? c.geom1 : c.geom2;
       mjtNum f[6];
       mj_contactForce(model_.get(), data_.get(), i, f);
-      const std::string what = std::string(mj_id2name(model_.get(), mjOBJ_GEOM, mine) ? mj_id2name(model_.get(), mjOBJ_GEOM, mine) : "gripper") +
-                               " on " + mj_id2name(model_.get(), mjOBJ_BODY, model_->geom_bodyid[other]);
-      if (geom_part_[static_cast<std::size_t>(other)] == Part::kEnvironment) {
+      if ((robot_a ? b : a) == Part::kEnvironment) {
         env += f[0];
-        env_what = what;
+        env_contact = i;
       } else {
         obj += f[0];
-        obj_what = what;
+        obj_contact = i;
       }
     }
     if (env > force_limit_n || obj > force_limit_n) {
@@ -288,12 +284,23 @@ trial::MotionStatus TrialCell::move_linear(const Eigen::Isometry3d& X_world_tcp,
       if (contact) {
         contact->with_environment = env > force_limit_n;
         contact->force_n = contact->with_environment ? env : obj;
-        contact->what = contact->with_environment ? env_what : obj_what;
+        contact->what = contact_text(contact->with_environment ? env_contact : obj_contact);
       }
       return trial::MotionStatus::kContact;
     }
   }
   return trial::MotionStatus::kDone;
+}
+
+std::string TrialCell::contact_text(int i) const {
+  // "<the robot's geom> on <the body it touches>".
+  const mjContact& c = data_->contact[i];
+  const Part a = geom_part_[static_cast<std::size_t>(c.geom1)];
+  const bool robot_a = a != Part::kEnvironment && a != Part::kObject;
+  const int mine = robot_a ? c.geom1 : c.geom2;
+  const int other = robot_a ? c.geom2 : c.geom1;
+  const char* name = mj_id2name(model_.get(), mjOBJ_GEOM, mine);
+  return std::string(name ? name : "gripper") + " on " + mj_id2name(model_.get(), mjOBJ_BODY, model_->geom_bodyid[other]);
 }
 
 Eigen::Isometry3d TrialCell::tcp() const { return arm_->tcp(); }

@@ -57,6 +57,10 @@ Catalog read_catalog(const std::string& path);
 /// The catalogue as YAML in the layout above (deterministic bytes).
 std::string catalog_yaml(const Catalog& catalog);
 
+/// The catalogue file named by `file_or_folder`: the folder's catalog.yaml
+/// for a folder, else the path itself.
+std::string catalog_file(const std::string& file_or_folder);
+
 /// The built-in catalogue: <data dir>/models/objects/catalog.yaml.
 std::string builtin_catalog_path(const std::string& data_dir);
 

@@ -95,6 +95,7 @@ class TrialCell final : public trial::DepthSource,
   enum class Part : unsigned char { kEnvironment, kArm, kGripper, kLeftFinger, kRightFinger, kObject };
   void step();
   void drive_gripper(double target_opening_m, double force_n);
+  std::string contact_text(int contact) const;
   void wait_still();
   bool in_task_space(const Eigen::Vector3d& p) const;
 
