@@ -38,6 +38,7 @@ struct TrialOptions {
   std::string catalog;             // objects try: catalogue file or folder
   std::string object;              // objects try
   int attempts_objects = 0;        // objects try: clutter size
+  bool no_sleep = false;           // every object simulated all the time
 };
 
 // Records the overview camera of one cell at 15 frames per simulated second.
@@ -85,6 +86,8 @@ std::string picture_name(const trial::RunJob& job) {
 int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions& o, const std::string& command,
                   const std::string& who, const objects::Catalog& catalog,
                   std::vector<trial::RunRecord>* records = nullptr) {
+  if (o.no_sleep)
+    for (auto& e : experiments) e.sleep.enabled = false;
   // Bad input is found before anything runs or is written.
   for (const auto& e : experiments)
     for (const auto& name : e.scene.pool)
@@ -334,11 +337,18 @@ int run_try(const TrialOptions& o, const std::string& command) {
   });
 }
 
+void add_no_sleep(CLI::App* sub, TrialOptions& o) {
+  sub->add_flag("--no-sleep", o.no_sleep,
+                "Simulate every object at every step (default: objects at rest sleep until touched; "
+                "README: Sleeping objects)");
+}
+
 void common_options(CLI::App* sub, TrialOptions& o) {
   sub->add_option("--threads", o.threads, "Simulations at once, one per thread (0: every core)")
       ->check(CLI::Range(0, 256))
       ->capture_default_str();
   sub->add_option("--repeats", o.repeats, "Repeats per experiment (0: the experiment's)")->check(CLI::Range(0, 1000));
+  add_no_sleep(sub, o);
 }
 
 }  // namespace
@@ -386,6 +396,7 @@ void add_objects_try_command(CLI::App& objects_app, const std::string& command, 
   t->add_option("--seed", o->seed, "Scene seed")->check(CLI::NonNegativeNumber);
   t->add_option("--out", o->out, "Output folder (default: results/try_NAME)");
   t->add_option("--threads", o->threads, "Simulations at once (0: every core)")->check(CLI::Range(0, 256));
+  add_no_sleep(t, *o);
   t->callback([&run, o, command] { run = [o, command] { return run_try(*o, command); }; });
 }
 

@@ -104,7 +104,11 @@ std::optional<robot::Joints> SimArm::solve(const Eigen::Isometry3d& X_world_tcp)
 void SimArm::step() {
   // The UR controller compensates gravity and Coriolis forces; so does this.
   for (int i = 0; i < robot::kNumJoints; ++i) d_->qfrc_applied[joint_dof_[i]] = d_->qfrc_bias[joint_dof_[i]];
-  mj_step(m_, d_);
+  if (sleep_) {
+    sleep_->step(d_);
+  } else {
+    mj_step(m_, d_);
+  }
 }
 
 void SimArm::move_to(const robot::Joints& q, const ArmLimits& limits, const std::function<void()>& each_step) {

@@ -256,6 +256,7 @@ std::unique_ptr<TrialCell> generate_once(const SceneGenConfig& config, const obj
 
   TrialCellConfig cc = cell_config;
   cc.noise_seed = detail::derive_seed(seed, 0xca3);
+  cc.sleep.enabled = false;  // objects are moved by hand while the scene is made
   auto cell = std::make_unique<TrialCell>(spec, catalog, cc);
   mjModel* m = cell->model();
   mjData* d = cell->data();
@@ -295,6 +296,7 @@ std::unique_ptr<TrialCell> generate_once(const SceneGenConfig& config, const obj
     throw SceneError("the contact buffer is too small for the pile: " + std::to_string(d->ncon) + " contacts of " +
                      std::to_string(m->nconmax));
   if (const std::string f = cell->failure(); !f.empty()) throw SceneError("while settling: " + f);
+  cell->set_sleep(cell_config.sleep);
   return cell;
 }
 

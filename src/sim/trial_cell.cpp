@@ -46,6 +46,7 @@ void TrialCellConfig::validate() const {
   detail::check_range("cell.holding_min_opening_m", holding_min_opening_m, 0.0, 0.085);
   detail::check_range("cell.limits.max_velocity_rad_s", limits.max_velocity_rad_s, 0.0, 3.15, true);
   detail::check_range("cell.limits.max_acceleration_rad_s2", limits.max_acceleration_rad_s2, 0.0, 40.0, true);
+  sleep.validate();
 }
 
 TrialCell::TrialCell(const SceneSpec& spec, const objects::Catalog& catalog, const TrialCellConfig& config)
@@ -134,9 +135,23 @@ TrialCell::TrialCell(const SceneSpec& spec, const objects::Catalog& catalog, con
   mj_forward(m, data_.get());
   camera_model_ = camera_model(m, data_.get(), camera_, kWidth, kHeight);
   roi_ = task_space_roi(m, data_.get(), camera_model_);
+  set_sleep(config_.sleep);
 }
 
-TrialCell::~TrialCell() = default;
+TrialCell::~TrialCell() {
+  if (arm_) arm_->set_sleep(nullptr);
+}
+
+void TrialCell::set_sleep(const SleepConfig& config) {
+  config.validate();
+  arm_->set_sleep(nullptr);
+  if (sleep_) sleep_->wake_all(data_.get());
+  sleep_.reset();
+  config_.sleep = config;
+  if (!config.enabled) return;
+  sleep_ = std::make_unique<Sleep>(model_.get(), object_bodies_, config);
+  arm_->set_sleep(sleep_.get());
+}
 
 trial::Cell TrialCell::cell() {
   trial::Cell c;

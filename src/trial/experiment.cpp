@@ -68,6 +68,7 @@ void Experiment::validate() const {
   k.validate();
   attempt.validate();
   limits.validate();
+  sleep.validate();
 }
 
 nlohmann::json Experiment::to_json() const {
@@ -97,6 +98,7 @@ nlohmann::json Experiment::to_json() const {
                   {"descent_force_limit_n", attempt.descent_force_limit_n},
                   {"floor_clearance_m", attempt.floor_clearance_m}, {"wall_clearance_m", attempt.wall_clearance_m},
                   {"min_finger_depth_m", attempt.min_finger_depth_m}};
+  j["sleep"] = {{"enabled", sleep.enabled}, {"motion_m", sleep.motion_m}, {"time_s", sleep.time_s}};
   j["plan"] = io::plan_config_json(plan);
   return j;
 }
@@ -111,7 +113,7 @@ Experiment read_experiment(const std::string& path) {
   }
   check_keys(path, "", root,
              {"name", "title", "table", "label", "environment", "arrangement", "objects", "planners", "repeats", "seed",
-              "paper", "k", "pool", "limits", "attempt", "plan"});
+              "paper", "k", "pool", "limits", "attempt", "sleep", "plan"});
   Experiment e;
   e.source = path;
   e.name = fs::path(path).stem().string();
@@ -198,6 +200,13 @@ Experiment read_experiment(const std::string& path) {
     d("wall_clearance_m", e.attempt.wall_clearance_m);
     d("min_finger_depth_m", e.attempt.min_finger_depth_m);
   }
+  if (const YAML::Node s = root["sleep"]) {
+    check_keys(path, "sleep", s, {"enabled", "motion_m", "time_s"});
+    optional_field(s, "enabled", e.sleep.enabled, [&](const YAML::Node& n) { return to_bool(path, "sleep.enabled", n); });
+    optional_field(s, "motion_m", e.sleep.motion_m,
+                   [&](const YAML::Node& n) { return to_double(path, "sleep.motion_m", n); });
+    optional_field(s, "time_s", e.sleep.time_s, [&](const YAML::Node& n) { return to_double(path, "sleep.time_s", n); });
+  }
   if (const YAML::Node p = root["plan"]) {
     YAML::Emitter out;
     out << p;
@@ -280,7 +289,9 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
       RunRecord& run = records[i];
       const auto t0 = std::chrono::steady_clock::now();
       try {
-        std::unique_ptr<sim::TrialCell> cell = sim::generate_scene(e.scene, catalog, job.scene_seed, {});
+        sim::TrialCellConfig cell_config;
+        cell_config.sleep = e.sleep;
+        std::unique_ptr<sim::TrialCell> cell = sim::generate_scene(e.scene, catalog, job.scene_seed, cell_config);
         if (options.on_cell) options.on_cell(job, *cell);
         trial::Cell c = cell->cell();
         RunConfig rc;

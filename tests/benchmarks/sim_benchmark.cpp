@@ -10,6 +10,8 @@
 #include "binpick/sim/kinect_noise.hpp"
 #include "binpick/sim/renderer.hpp"
 #include "binpick/sim/scene_builder.hpp"
+#include "binpick/sim/sleep.hpp"
+#include "binpick/sim/trial_cell.hpp"
 
 namespace {
 
@@ -92,7 +94,10 @@ void BM_PhysicsArmMoving(benchmark::State& state) {
 BENCHMARK(BM_PhysicsArmMoving)->Unit(benchmark::kMicrosecond);
 
 // A settled pile of 20 catalogue objects in the bin with the arm idle at its
-// ready pose: steps per second and real-time factor.
+// ready pose: steps per second and real-time factor. Argument 1: with
+// sleeping objects (sim::Sleep): after the same 3 s settle, the pile steps
+// on with sleeping until all of it sleeps (at most 10 s more) before the
+// timing starts. The counter "asleep" says how many objects slept.
 void BM_PhysicsPile20(benchmark::State& state) {
   const objects::Catalog catalog = objects::read_catalog(objects::builtin_catalog_path(sim::data_dir()));
   sim::SceneSpec spec;
@@ -111,13 +116,46 @@ void BM_PhysicsPile20(benchmark::State& state) {
                   robot::ArmModel::from_urdf_file(sim::data_dir() + "/models/ur5/ur5.urdf"));
   arm.set_joints(sim::ready_joints());
   arm.wait(3.0);  // settle the pile
+  std::vector<int> bodies;
+  for (const auto& o : spec.objects) bodies.push_back(mj_name2id(model.get(), mjOBJ_BODY, o.body_name.c_str()));
+  sim::Sleep sleep(model.get(), bodies, sim::SleepConfig{});
+  if (state.range(0) == 1) {
+    arm.set_sleep(&sleep);
+    for (double t = 0; t < 10.0 && sleep.asleep() < int(bodies.size()); t += model->opt.timestep) arm.step();
+  }
   for (auto _ : state) arm.step();
   const double steps = double(state.iterations());
   state.counters["contacts"] = double(data->ncon);
+  state.counters["asleep"] = double(sleep.asleep());
   state.counters["steps_per_s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
   state.counters["realtime_factor"] = benchmark::Counter(steps * model->opt.timestep, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PhysicsPile20)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PhysicsPile20)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// The same figure for a pile as the trials make it: 20 objects of the
+// experiments' pool dropped into the bin by sim::generate_scene (all inside
+// the bin, settled), the arm at home over the drop box. Argument 1: with
+// sleeping objects (the trials' default), after 2 s for them to fall asleep.
+void BM_PhysicsTrialPile20(benchmark::State& state) {
+  const objects::Catalog catalog = objects::read_catalog(objects::builtin_catalog_path(sim::data_dir()));
+  sim::SceneGenConfig scene;
+  scene.environment = "bin";
+  scene.objects = 20;
+  scene.max_middle_dimension_m = 0.075;
+  scene.min_smallest_dimension_m = 0.025;
+  sim::TrialCellConfig config;
+  config.sleep.enabled = state.range(0) == 1;
+  auto cell = sim::generate_scene(scene, catalog, 1, config);
+  cell->wait(2.0);
+  for (auto _ : state) cell->sim_arm().step();
+  const double steps = double(state.iterations());
+  state.counters["contacts"] = double(cell->data()->ncon);
+  state.counters["asleep"] = cell->sleep() ? double(cell->sleep()->asleep()) : 0.0;
+  state.counters["steps_per_s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
+  state.counters["realtime_factor"] =
+      benchmark::Counter(steps * cell->model()->opt.timestep, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PhysicsTrialPile20)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

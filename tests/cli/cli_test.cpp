@@ -464,6 +464,10 @@ TEST_F(Cli, TrialRejectsBadExperimentsAndWritesNothing) {
   expect_bad_input("trial --experiment " + path("pool.yaml"), "pool.yaml", "no object 'no_such'");
   write("env.yaml", experiment_yaml("env", "").replace(experiment_yaml("env", "").find("table\narr"), 5, "shelf"));
   expect_bad_input("trial --experiment " + path("env.yaml"), "env.yaml", "environment");
+  write("sleep.yaml", experiment_yaml("sleep", "sleep: {motion_m: 0}\n"));
+  expect_bad_input("trial --experiment " + path("sleep.yaml"), "sleep.yaml", "sleep.motion_m");
+  write("sleepkey.yaml", experiment_yaml("sleepkey", "sleep: {enable: false}\n"));
+  expect_bad_input("trial --experiment " + path("sleepkey.yaml"), "sleepkey.yaml", "sleep.enable");
 }
 
 TEST_F(Cli, ObjectsTryRunsAnImportedMesh) {

@@ -75,6 +75,28 @@ TEST(SceneGeneration, AnImpossibleRequestIsASceneError) {
   EXPECT_THROW(sim::generate_scene(c, catalog(), 1, {}), sim::SceneError);
 }
 
+TEST(SceneGeneration, ObjectsSleepOnceTheSceneIsMadeAndTheSceneIsTheSame) {
+  sim::SceneGenConfig c;
+  c.objects = 4;
+  c.pool = kEasy;
+  sim::TrialCellConfig off;
+  off.sleep.enabled = false;
+  auto a = sim::generate_scene(c, catalog(), 9, {});
+  auto b = sim::generate_scene(c, catalog(), 9, off);
+  ASSERT_NE(a->sleep(), nullptr);
+  EXPECT_EQ(b->sleep(), nullptr);
+  // The scene is made without sleep either way.
+  for (int i = 0; i < a->model()->nq; ++i) EXPECT_EQ(a->data()->qpos[i], b->data()->qpos[i]) << i;
+  // At rest with the arm at home, every object falls asleep and the pile
+  // stays put.
+  a->wait(1.0);
+  EXPECT_EQ(a->sleep()->asleep(), 4);
+  b->wait(1.0);
+  for (std::size_t i = 0; i < a->object_bodies().size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(a->data()->xipos[3 * a->object_bodies()[i] + k], b->data()->xipos[3 * b->object_bodies()[i] + k], 1e-3);
+}
+
 TEST(TrialRun, ThreeSeparatedObjectsAreCleared) {
   const trial::Experiment e = separated_three();
   const auto jobs = trial::make_jobs({e});
@@ -93,6 +115,14 @@ TEST(TrialRun, ThreeSeparatedObjectsAreCleared) {
   }
   EXPECT_GE(picked, 2);
   EXPECT_EQ(run.attempts.back().remaining, 0);
+}
+
+TEST(TrialRun, ThreeSeparatedObjectsAreClearedWithoutSleepToo) {
+  trial::Experiment e = separated_three();
+  e.sleep.enabled = false;
+  const auto runs = trial::run_jobs(trial::make_jobs({e}), catalog(), {});
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].end, trial::RunEnd::kCleared) << runs[0].error;
 }
 
 TEST(TrialRun, TheSameSeedGivesTheSameAttemptLogAlsoOnThreads) {

@@ -11,6 +11,7 @@
 
 #include "binpick/robot/kinematics.hpp"
 #include "binpick/robot/ur_ik.hpp"
+#include "binpick/sim/sleep.hpp"
 
 namespace binpick::sim {
 
@@ -65,12 +66,16 @@ class SimArm {
   double gripper_opening() const;
   /// One physics step with gravity compensation on the arm.
   void step();
+  /// Steps through `sleep` (objects at rest leave the physics) instead of
+  /// mj_step; nullptr: plain mj_step. Not owned.
+  void set_sleep(Sleep* sleep) { sleep_ = sleep; }
 
   const robot::ArmModel& arm() const { return arm_; }
 
  private:
   mjModel* m_;
   mjData* d_;
+  Sleep* sleep_ = nullptr;
   robot::ArmModel arm_;
   robot::UrDh dh_;
   int joint_qpos_[robot::kNumJoints];

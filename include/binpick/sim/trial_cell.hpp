@@ -16,6 +16,7 @@
 #include "binpick/sim/kinect_noise.hpp"
 #include "binpick/sim/renderer.hpp"
 #include "binpick/sim/scene_builder.hpp"
+#include "binpick/sim/sleep.hpp"
 #include "binpick/trial/attempt.hpp"
 
 namespace binpick::sim {
@@ -26,6 +27,9 @@ struct TrialCellConfig {
   double gripper_timeout_s = 1.0;     ///< longest wait for the fingers to stop after the command arrives, (0, 10]
   double gripper_speed_m_s = 0.15;    ///< how fast the opening changes, [0.02, 0.15] (2F-85: 20-150 mm/s)
   double holding_min_opening_m = 0.002;  ///< closed wider than this = "holding", [0, 0.085]
+  /// Objects at rest leave the physics until touched (sim::Sleep);
+  /// generate_scene turns it on once the scene has settled.
+  SleepConfig sleep;
   synth::KinectNoiseConfig noise;     ///< the depth camera's noise (Kinect V1 by default)
   std::uint64_t noise_seed = 0;       ///< frame k uses derive(noise_seed, k)
   void validate() const;
@@ -63,6 +67,11 @@ class TrialCell final : public trial::DepthSource,
   bool settle(double speed_m_s, double timeout_s);
   /// Pairs of objects penetrating deeper than `depth_m`, as text ("" if none).
   std::string penetrations(double depth_m) const;
+  /// Sleeping objects from now on with `config` (replacing any earlier
+  /// sleep; every object wakes first), or none when !config.enabled.
+  void set_sleep(const SleepConfig& config);
+  /// The sleeping objects; nullptr when sleep is off.
+  const Sleep* sleep() const { return sleep_.get(); }
   /// Called after every physics step (e.g. a video recorder); empty: none.
   void set_step_hook(std::function<void()> hook) { step_hook_ = std::move(hook); }
   /// An RGB frame of a camera of the cell: "kinect" or "overview" (for
@@ -104,6 +113,7 @@ class TrialCell final : public trial::DepthSource,
   ModelPtr model_;
   DataPtr data_;
   std::unique_ptr<SimArm> arm_;
+  std::unique_ptr<Sleep> sleep_;
   std::unique_ptr<Renderer> renderer_;
   int camera_ = -1;
   CameraModel camera_model_;

@@ -51,6 +51,7 @@ struct Experiment {
   KPolicy k;
   AttemptConfig attempt;
   RunLimits limits;
+  sim::SleepConfig sleep;  ///< objects at rest leave the physics until touched
   std::string source;  ///< the file it came from
   void validate() const;
   nlohmann::json to_json() const;
