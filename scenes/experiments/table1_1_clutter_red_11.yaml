@@ -10,7 +10,7 @@ planners: [gdi]
 seed: 101
 paper: {not: 11, op: 10, mt: 12, alpha: 90.9, beta: 91.67}
 k: {min: 6, max: 12}          # the paper: 6 to 12 in clutter, whatever the count
-repeats: 2
+repeats: 5
 pool:
   # Objects an 85 mm two-finger gripper can hold from above in their
   # resting pose with 5 mm to spare on each side (middle dimension at most

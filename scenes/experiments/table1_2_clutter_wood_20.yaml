@@ -10,7 +10,7 @@ planners: [gdi]
 seed: 102
 paper: {not: 20, op: 18, mt: 22, alpha: 90, beta: 90.9}
 k: {min: 6, max: 12}          # the paper: 6 to 12 in clutter, whatever the count
-repeats: 2
+repeats: 5
 pool:
   # Objects an 85 mm two-finger gripper can hold from above in their
   # resting pose with 5 mm to spare on each side (middle dimension at most

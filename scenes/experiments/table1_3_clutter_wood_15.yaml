@@ -10,7 +10,7 @@ planners: [gdi]
 seed: 103
 paper: {not: 15, op: 13, mt: 17, alpha: 86.67, beta: 88.24}
 k: {min: 6, max: 12}          # the paper: 6 to 12 in clutter, whatever the count
-repeats: 2
+repeats: 5
 pool:
   # Objects an 85 mm two-finger gripper can hold from above in their
   # resting pose with 5 mm to spare on each side (middle dimension at most

@@ -10,7 +10,7 @@ planners: [gdi]
 seed: 104
 paper: {not: 15, op: 14, mt: 16, alpha: 93.33, beta: 93.75}
 k: {min: 6, max: 12}          # the paper: 6 to 12 in clutter, whatever the count
-repeats: 2
+repeats: 5
 pool:
   # Objects an 85 mm two-finger gripper can hold from above in their
   # resting pose with 5 mm to spare on each side (middle dimension at most

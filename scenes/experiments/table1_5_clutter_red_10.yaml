@@ -10,7 +10,7 @@ planners: [gdi]
 seed: 105
 paper: {not: 10, op: 8, mt: 13, alpha: 80, beta: 76.92}
 k: {min: 6, max: 12}          # the paper: 6 to 12 in clutter, whatever the count
-repeats: 2
+repeats: 5
 pool:
   # Objects an 85 mm two-finger gripper can hold from above in their
   # resting pose with 5 mm to spare on each side (middle dimension at most

@@ -10,7 +10,7 @@ planners: [gdi]
 seed: 202
 paper: {not: 15, op: 15, mt: 15, alpha: 100, beta: 100}
 k: {per_object: true}         # the paper: K = the objects present when separated
-repeats: 2
+repeats: 5
 pool:
   # Objects an 85 mm two-finger gripper can hold from above in their
   # resting pose with 5 mm to spare on each side (middle dimension at most
