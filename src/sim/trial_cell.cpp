@@ -75,6 +75,7 @@ TrialCell::TrialCell(const SceneSpec& spec, const objects::Catalog& catalog, con
     if (b < 0) throw ModelError("the scene has no object body '" + o.body_name + "'");
     object_bodies_.push_back(b);
     object_radius_.push_back(0.0);
+    out_of_play_.push_back(0);
   }
   geom_part_.assign(static_cast<std::size_t>(m->ngeom), Part::kEnvironment);
   geom_object_.assign(static_cast<std::size_t>(m->ngeom), -1);
@@ -165,7 +166,30 @@ trial::Cell TrialCell::cell() {
 
 void TrialCell::step() {
   arm_->step();
+  after_step();
+}
+
+void TrialCell::after_step() {
+  // An object flung out of the cell is out of the trial. It is stopped as it
+  // leaves: MuJoCo's Euler integrator adds energy to a thin body spinning fast
+  // in free flight (a screwdriver squeezed out of the fingers at 66 rad/s
+  // spun up to 10^6 rad/s in 1.5 s and ended its run with a bad-QACC
+  // warning). Stopped, it falls to the ground and rests there.
+  for (std::size_t i = 0; i < object_bodies_.size(); ++i) {
+    const int joint = model_->body_jntadr[object_bodies_[i]];
+    const mjtNum* p = data_->qpos + model_->jnt_qposadr[joint];
+    const bool out = std::hypot(p[0], p[1]) > kOutOfPlayRadius_m || p[2] < kOutOfPlayBelow_m;
+    if (out && !out_of_play_[i]) {
+      mjtNum* v = data_->qvel + model_->jnt_dofadr[joint];
+      std::fill(v, v + 6, 0.0);
+    }
+    out_of_play_[i] = out;  // back in play when put back (a scene's re-drop)
+  }
   if (step_hook_) step_hook_();
+}
+
+int TrialCell::out_of_play() const {
+  return static_cast<int>(std::count(out_of_play_.begin(), out_of_play_.end(), 1));
 }
 
 double TrialCell::max_object_speed() const {
@@ -225,13 +249,13 @@ bool TrialCell::reachable(const Eigen::Isometry3d& X_world_tcp) const { return a
 trial::MotionStatus TrialCell::move_to(const Eigen::Isometry3d& X_world_tcp) {
   const auto q = arm_->solve(X_world_tcp);
   if (!q) return trial::MotionStatus::kUnreachable;
-  arm_->move_to(*q, config_.limits, step_hook_);
+  arm_->move_to(*q, config_.limits, [this] { after_step(); });
   wait_still();
   return trial::MotionStatus::kDone;
 }
 
 trial::MotionStatus TrialCell::move_home() {
-  arm_->move_to(home_joints_, config_.limits, step_hook_);
+  arm_->move_to(home_joints_, config_.limits, [this] { after_step(); });
   wait_still();
   return trial::MotionStatus::kDone;
 }

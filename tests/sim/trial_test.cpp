@@ -97,6 +97,39 @@ TEST(SceneGeneration, ObjectsSleepOnceTheSceneIsMadeAndTheSceneIsTheSame) {
       EXPECT_NEAR(a->data()->xipos[3 * a->object_bodies()[i] + k], b->data()->xipos[3 * b->object_bodies()[i] + k], 1e-3);
 }
 
+TEST(SceneGeneration, AnObjectFlungOutOfTheCellIsStoppedAndRestsOnTheGround) {
+  // The case that ended a run of the full reproduce: a screwdriver squeezed
+  // out of the fingers at 1.8 m/s, spinning at 66 rad/s about its shaft and
+  // wobbling, left the cell; in free flight MuJoCo's Euler integrator spun it
+  // up until the accelerations were "huge" and the run ended in an error.
+  for (const bool sleep : {true, false}) {
+    sim::SceneGenConfig c;
+    c.objects = 1;
+    c.pool = {"screwdriver"};
+    sim::TrialCellConfig config;
+    config.sleep.enabled = sleep;
+    auto cell = sim::generate_scene(c, catalog(), 3, config);
+    const int body = cell->object_bodies()[0];
+    const int joint = cell->model()->body_jntadr[body];
+    mjtNum* q = cell->data()->qpos + cell->model()->jnt_qposadr[joint];
+    mjtNum* v = cell->data()->qvel + cell->model()->jnt_dofadr[joint];
+    if (cell->sleep()) cell->set_sleep(config.sleep);  // wakes it
+    q[0] = 0.45;
+    q[1] = -0.4;
+    q[2] = 0.9;
+    const mjtNum flung[6] = {-0.3, -1.8, 1.4, 66.0, -56.0, 57.0};  // m/s, rad/s (the logged state)
+    std::copy(flung, flung + 6, v);
+    EXPECT_EQ(cell->out_of_play(), 0);
+    cell->wait(4.0);
+    EXPECT_EQ(cell->failure(), "") << "sleep " << sleep;
+    EXPECT_EQ(cell->out_of_play(), 1);
+    EXPECT_LT(q[2], sim::TrialCell::kOutOfPlayBelow_m);  // on the ground (z = -0.75)
+    EXPECT_GT(q[2], -0.76);
+    EXPECT_LT(cell->max_object_speed(), 0.01);
+    EXPECT_FALSE(cell->objects()[0].in_task_space);
+  }
+}
+
 TEST(TrialRun, ThreeSeparatedObjectsAreCleared) {
   const trial::Experiment e = separated_three();
   const auto jobs = trial::make_jobs({e});

@@ -74,6 +74,14 @@ class TrialCell final : public trial::DepthSource,
   const Sleep* sleep() const { return sleep_.get(); }
   /// Called after every physics step (e.g. a video recorder); empty: none.
   void set_step_hook(std::function<void()> hook) { step_hook_ = std::move(hook); }
+  /// Objects that have left the cell (out of play, see kOutOfPlay*): each is
+  /// stopped once when it leaves, then falls to the ground and stays there.
+  int out_of_play() const;
+  /// An object whose origin is further than this from the arm's base
+  /// horizontally, or lower than kOutOfPlayBelow_m, is out of play: past
+  /// the drop box and the task-space, falling to the ground or on it.
+  static constexpr double kOutOfPlayRadius_m = 1.2;
+  static constexpr double kOutOfPlayBelow_m = -0.35;  ///< 15 cm under the drop box floor
   /// An RGB frame of a camera of the cell: "kinect" or "overview" (for
   /// pictures and videos).
   cv::Mat3b render_rgb(const std::string& camera = "kinect");
@@ -103,6 +111,7 @@ class TrialCell final : public trial::DepthSource,
  private:
   enum class Part : unsigned char { kEnvironment, kArm, kGripper, kLeftFinger, kRightFinger, kObject };
   void step();
+  void after_step();
   void drive_gripper(double target_opening_m, double force_n);
   std::string contact_text(int contact) const;
   void wait_still();
@@ -131,6 +140,7 @@ class TrialCell final : public trial::DepthSource,
   double command_opening_ = 0.085;
   std::uint64_t frames_ = 0;
   std::function<void()> step_hook_;
+  std::vector<char> out_of_play_;  ///< per object
   int warnings_seen_[mjNWARNING] = {};
 };
 
