@@ -55,7 +55,7 @@ install(TARGETS binpick_core EXPORT binpickTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS binpick RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS binpick binpick-driver RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT binpickTargets NAMESPACE binpick:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/binpick)
 configure_package_config_file(cmake/binpickConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/binpickConfig.cmake

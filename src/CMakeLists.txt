@@ -70,6 +70,14 @@ target_include_directories(binpick_experiments PRIVATE ${PROJECT_SOURCE_DIR}/src
 target_link_libraries(binpick_experiments PUBLIC binpick::trial binpick::sim binpick::io
                       PRIVATE yaml-cpp opencv_core binpick_warnings)
 
+# binpick::driver — the real cell's adapters: the UR controller's RTDE,
+# dashboard and secondary (URScript) interfaces and the Robotiq gripper's
+# URCap socket, over blocking TCP with deadlines (POSIX sockets).
+find_package(Threads REQUIRED)
+add_library(binpick_driver driver/tcp.cpp driver/rtde.cpp driver/dashboard.cpp driver/urscript.cpp driver/robotiq.cpp)
+add_library(binpick::driver ALIAS binpick_driver)
+target_link_libraries(binpick_driver PUBLIC binpick::core Threads::Threads PRIVATE binpick_warnings)
+
 # The binpick command line.
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
@@ -79,3 +87,9 @@ target_include_directories(binpick PRIVATE ${BINPICK_GENERATED_DIR} ${CMAKE_CURR
 target_link_libraries(binpick PRIVATE binpick::core binpick::io binpick::synthetic binpick::sim binpick::objects
                       binpick::experiments opencv_videoio
                       CLI11::CLI11 spdlog::spdlog opencv_imgcodecs binpick_warnings)
+
+# The real cell's executable: the same grasp core, the driver's adapters.
+add_executable(binpick-driver cli/driver_main.cpp)
+add_dependencies(binpick-driver binpick_version_header)
+target_include_directories(binpick-driver PRIVATE ${BINPICK_GENERATED_DIR})
+target_link_libraries(binpick-driver PRIVATE binpick::driver CLI11::CLI11 binpick_warnings)

@@ -37,3 +37,12 @@ add_subdirectory(robot)
 add_subdirectory(objects)
 add_subdirectory(trial)
 add_subdirectory(consumer)
+
+binpick_add_test(driver_tests
+  SOURCES driver/tcp_test.cpp
+          driver/rtde_test.cpp driver/fake_rtde.cpp
+          driver/dashboard_test.cpp driver/urscript_test.cpp driver/robotiq_test.cpp driver/fake_ur.cpp
+          driver/driver_cli_test.cpp
+  LIBS binpick::driver)
+target_compile_definitions(driver_tests PRIVATE BINPICK_DRIVER_EXE="$<TARGET_FILE:binpick-driver>")
+add_dependencies(driver_tests binpick-driver)

@@ -1,0 +1,220 @@
+#include "binpick/driver/urscript.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+#include <system_error>
+
+namespace binpick::driver::urscript {
+namespace {
+
+constexpr double kCycle_s = 0.008;    // a CB3 control cycle (125 Hz): one speedl step
+constexpr double kSlowdown_s = 0.1;   // the last stretch is taken at distance / kSlowdown_s
+constexpr int kMaxRegister = 23;      // CB3 RTDE output registers 0..23
+
+// The shortest round-trip text of v, for messages ("0.3", "nan").
+std::string shortest(double v) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, r.ptr);
+}
+
+void check_positive(double value, std::string_view what) {
+  if (!std::isfinite(value) || value <= 0.0)
+    throw std::invalid_argument("urscript: " + std::string(what) + " must be finite and > 0, got " + shortest(value));
+}
+
+void check_range(double value, std::string_view what, double hi) {
+  if (!std::isfinite(value) || value <= 0.0 || value > hi)
+    throw std::invalid_argument("urscript: " + std::string(what) + " must be in (0, " + shortest(hi) + "], got " +
+                                shortest(value));
+}
+
+void check_register(int value, std::string_view what) {
+  if (value < 0 || value > kMaxRegister)
+    throw std::invalid_argument("urscript: " + std::string(what) + " must be in [0, " + std::to_string(kMaxRegister) +
+                                "], got " + std::to_string(value));
+}
+
+template <std::size_t N>
+std::string list(const std::array<double, N>& values, std::string_view what) {
+  std::string text = "[";
+  for (std::size_t i = 0; i < N; ++i) {
+    if (i > 0) text += ", ";
+    text += number(values[i], std::string(what) + "[" + std::to_string(i) + "]");
+  }
+  return text + "]";
+}
+
+bool is_identifier(const std::string& name) {
+  const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+  if (name.empty() || !letter(name[0])) return false;
+  for (const char c : name)
+    if (!letter(c) && !(c >= '0' && c <= '9')) return false;
+  return true;
+}
+
+}  // namespace
+
+std::string number(double value, std::string_view what) {
+  if (!std::isfinite(value))
+    throw std::invalid_argument("urscript: " + std::string(what) + " must be finite, got " + shortest(value));
+  char buffer[64];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, 6);
+  if (r.ec != std::errc())
+    throw std::invalid_argument("urscript: " + std::string(what) + " is too large to write, got " + shortest(value));
+  std::string text(buffer, r.ptr);
+  if (text == "-0.000000") text.erase(0, 1);
+  return text;
+}
+
+std::string movej(const Joints& q, double accel_rad_s2, double speed_rad_s) {
+  const std::string joints = list(q, "movej: q");
+  check_positive(accel_rad_s2, "movej: accel_rad_s2");
+  check_positive(speed_rad_s, "movej: speed_rad_s");
+  return "movej(" + joints + ", a=" + number(accel_rad_s2, "") + ", v=" + number(speed_rad_s, "") + ")";
+}
+
+std::string movel(const Pose& pose, double accel_m_s2, double speed_m_s) {
+  const std::string p = list(pose, "movel: pose");
+  check_positive(accel_m_s2, "movel: accel_m_s2");
+  check_positive(speed_m_s, "movel: speed_m_s");
+  return "movel(p" + p + ", a=" + number(accel_m_s2, "") + ", v=" + number(speed_m_s, "") + ")";
+}
+
+std::string stopj(double accel_rad_s2) {
+  check_positive(accel_rad_s2, "stopj: accel_rad_s2");
+  return "stopj(" + number(accel_rad_s2, "") + ")";
+}
+
+std::string stopl(double accel_m_s2) {
+  check_positive(accel_m_s2, "stopl: accel_m_s2");
+  return "stopl(" + number(accel_m_s2, "") + ")";
+}
+
+std::string program(const std::string& name, const std::vector<std::string>& lines) {
+  if (!is_identifier(name))
+    throw std::invalid_argument("urscript: a program name must be an identifier ([A-Za-z_][A-Za-z0-9_]*), got \"" +
+                                name + "\"");
+  std::string text = "def " + name + "():\n";
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (lines[i].find_first_of("\r\n") != std::string::npos)
+      throw std::invalid_argument("urscript: program line " + std::to_string(i) + " contains a line break");
+    text += "  " + lines[i] + "\n";
+  }
+  return text + "end\n";
+}
+
+void GuardedDescent::validate() const {
+  for (std::size_t i = 0; i < target_m.size(); ++i)
+    number(target_m[i], "guarded descent: target_m[" + std::to_string(i) + "]");
+  check_range(speed_m_s, "guarded descent: speed_m_s", 0.25);
+  check_range(accel_m_s2, "guarded descent: accel_m_s2", 5.0);
+  check_range(force_limit_n, "guarded descent: force_limit_n", 150.0);
+  check_range(tolerance_m, "guarded descent: tolerance_m", 0.01);
+  check_range(timeout_s, "guarded descent: timeout_s", 60.0);
+  check_register(status_register, "guarded descent: status_register");
+  check_register(force_register, "guarded descent: force_register");
+}
+
+std::string guarded_descent(const GuardedDescent& g, const std::string& name) {
+  g.validate();
+  const std::string status = std::to_string(g.status_register);
+  const std::string accel = number(g.accel_m_s2, "accel_m_s2");
+  const std::string speed = number(g.speed_m_s, "speed_m_s");
+  const auto steps = static_cast<long>(std::ceil(g.timeout_s / kCycle_s - 1e-6));  // 10 s: 1250, not 1251
+  // Direction to the target times the speed, per axis.
+  std::string velocity = "[";
+  for (int axis = 0; axis < 3; ++axis) {
+    const std::string i = std::to_string(axis);
+    velocity += "(target[" + i + "] - tcp[" + i + "]) / d * v, ";
+  }
+  velocity += "0, 0, 0]";
+  return program(name, {
+      "write_output_integer_register(" + status + ", " + std::to_string(int(GuardedOutcome::kRunning)) + ")",
+      "target = p[" + number(g.target_m[0], "") + ", " + number(g.target_m[1], "") + ", " + number(g.target_m[2], "") +
+          ", 0, 0, 0]",
+      "f0 = get_tcp_force()",
+      "contact_force = 0.0",
+      "steps = 0",
+      "outcome = 0",
+      "while outcome == 0:",
+      "  tcp = get_actual_tcp_pose()",
+      "  d = point_dist(tcp, target)",
+      "  f = get_tcp_force()",
+      "  contact_force = norm([f[0] - f0[0], f[1] - f0[1], f[2] - f0[2]])",
+      "  if contact_force > " + number(g.force_limit_n, "") + ":",
+      "    outcome = " + std::to_string(int(GuardedOutcome::kContact)),
+      "  elif d < " + number(g.tolerance_m, "") + ":",
+      "    outcome = " + std::to_string(int(GuardedOutcome::kArrived)),
+      "  elif steps >= " + std::to_string(steps) + ":",
+      "    outcome = " + std::to_string(int(GuardedOutcome::kTimedOut)),
+      "  else:",
+      "    v = " + speed,
+      "    if d < " + number(g.speed_m_s * kSlowdown_s, "") + ":",
+      "      v = d / " + number(kSlowdown_s, ""),
+      "    end",
+      "    speedl(" + velocity + ", " + accel + ", " + number(kCycle_s, "") + ")",
+      "    steps = steps + 1",
+      "  end",
+      "end",
+      "stopl(" + accel + ")",
+      "write_output_float_register(" + std::to_string(g.force_register) + ", contact_force)",
+      "write_output_integer_register(" + status + ", outcome)",
+  });
+}
+
+// --- ScriptSender ---
+
+ScriptSender ScriptSender::connect(const std::string& host, std::uint16_t port, Milliseconds timeout) {
+  if (timeout.count() <= 0) throw std::invalid_argument("script sender: the timeout must be > 0 ms");
+  ScriptSender sender;
+  sender.stream_ = TcpStream::connect(host, port, timeout);
+  sender.timeout_ = timeout;
+  return sender;
+}
+
+ScriptSender::~ScriptSender() { close(); }
+
+void ScriptSender::drain() {
+  constexpr std::uint32_t kMaxPacket = 1u << 20;  // CB3 packets are a few KiB
+  std::vector<unsigned char> body;
+  while (stream_.readable(Milliseconds(0))) {
+    unsigned char header[4];
+    stream_.receive(header, sizeof header, timeout_);  // a packet that has begun arrives promptly
+    const std::uint32_t size = std::uint32_t(header[0]) << 24 | std::uint32_t(header[1]) << 16 |
+                               std::uint32_t(header[2]) << 8 | std::uint32_t(header[3]);
+    if (size < 5 || size > kMaxPacket) {
+      const std::string why = endpoint() + ": malformed state packet (length " + std::to_string(size) + ")";
+      stream_.close();
+      throw ConnectionError(why);
+    }
+    body.resize(size - 4);
+    stream_.receive(body.data(), body.size(), timeout_);
+    discarded_ += size;
+  }
+}
+
+void ScriptSender::send(const std::string& script) {
+  if (script.empty() || script.back() != '\n')
+    throw std::invalid_argument("script sender: a script must be non-empty and end with \"\\n\"");
+  try {
+    drain();
+    stream_.send(script, timeout_);
+  } catch (const ConnectionError&) {
+    stream_.close();
+    throw;
+  }
+}
+
+void ScriptSender::close() {
+  if (!stream_.is_open()) return;
+  try {
+    drain();
+  } catch (const ConnectionError&) {
+    // closing anyway
+  }
+  stream_.close();
+}
+
+}  // namespace binpick::driver::urscript

@@ -1,0 +1,86 @@
+// binpick-driver end to end against the loopback fakes of the cell's servers.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <sys/wait.h>
+
+#include "driver/fake_rtde.hpp"
+#include "driver/fake_ur.hpp"
+
+namespace binpick::driver {
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out;  ///< stdout and stderr
+};
+
+Result run(const std::string& args) {
+  Result r;
+  const std::string command = std::string(BINPICK_DRIVER_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(command.c_str(), "r");
+  if (p == nullptr) return r;
+  std::array<char, 512> chunk{};
+  while (std::fgets(chunk.data(), static_cast<int>(chunk.size()), p) != nullptr) r.out += chunk.data();
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string ports(std::uint16_t dashboard, std::uint16_t rtde_port, std::uint16_t gripper) {
+  return "--robot 127.0.0.1 --dashboard-port " + std::to_string(dashboard) + " --rtde-port " +
+         std::to_string(rtde_port) + " --gripper-port " + std::to_string(gripper);
+}
+
+TEST(DriverCli, StatusReportsWhatEveryInterfaceSays) {
+  testing::FakeDashboard::Options d;
+  d.mode = "RUNNING";
+  testing::FakeDashboard dashboard(d);
+  FakeRtdeServer rtde_server;
+  rtde::RobotState state;
+  state.q_rad = {0.1, -1.2, 1.3, -1.6, -1.5708, 0.25};
+  state.tcp_pose = {0.45, 0.0, 0.35, 3.1416, 0.0, 0.0};
+  state.robot_mode = 7;
+  state.safety_mode = 1;
+  state.runtime_state = 1;
+  state.speed_scaling = 1.0;
+  rtde_server.set_state(state);
+  testing::FakeRobotiq gripper;
+  const Result r = run("status " + ports(dashboard.port(), rtde_server.port(), gripper.port()));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("robot mode  RUNNING"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("safety mode NORMAL"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("joints [rad]  0.1000 -1.2000 1.3000 -1.6000 -1.5708 0.2500"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("tcp [m, rad]  0.4500 0.0000 0.3500 3.1416 0.0000 0.0000"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("robot mode RUNNING, safety mode NORMAL"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("gripper 127.0.0.1:" + std::to_string(gripper.port()) + ": not active"), std::string::npos)
+      << r.out;
+}
+
+TEST(DriverCli, AnInterfaceThatDoesNotAnswerIsExit2NamingIt) {
+  testing::FakeDashboard dashboard;
+  FakeRtdeServer rtde_server;
+  std::uint16_t closed = 0;
+  {
+    TcpListener l;
+    closed = l.port();
+  }
+  const Result r = run("status --no-gripper --timeout-ms 500 " + ports(dashboard.port(), closed, 1));
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("binpick-driver: error: 127.0.0.1:" + std::to_string(closed)), std::string::npos) << r.out;
+}
+
+TEST(DriverCli, BadUsageIsExit2) {
+  EXPECT_EQ(run("status").code, 2);                              // --robot missing
+  EXPECT_EQ(run("status --robot x --timeout-ms 0").code, 2);     // out of range
+  EXPECT_EQ(run("fly").code, 2);
+  const Result help = run("--help");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.out.find("status"), std::string::npos) << help.out;
+}
+
+}  // namespace
+}  // namespace binpick::driver
