@@ -50,12 +50,14 @@ void TrialCellConfig::validate() const {
 }
 
 TrialCell::TrialCell(const SceneSpec& spec, const objects::Catalog& catalog, const TrialCellConfig& config)
-    : spec_(spec), config_(config), model_(nullptr, mj_deleteModel), data_(nullptr, mj_deleteData) {
+    : spec_(spec), config_(config), model_(nullptr, mj_deleteModel), data_(nullptr, mj_deleteData),
+      view_(nullptr, mj_deleteData) {
   config_.validate();
   if (!spec_.arm) throw std::invalid_argument("a trial cell needs the arm (SceneSpec::arm)");
   mju_user_warning = quiet_warning;
   model_ = load_scene(spec_, catalog);
   data_ = make_data(model_.get());
+  view_ = make_data(model_.get());
   mjModel* m = model_.get();
   arm_ = std::make_unique<SimArm>(m, data_.get(),
                                   robot::ArmModel::from_urdf_file(data_dir() + "/models/ur5/ur5.urdf"));
@@ -228,14 +230,22 @@ std::string TrialCell::penetrations(double depth_m) const {
   return out;
 }
 
+mjData* TrialCell::view() {
+  // A copy brought up to date: mj_forward on the simulation's own state
+  // would change what its next step starts from (the solver's warm start,
+  // the bias forces the arm's gravity compensation reads), so a picture or
+  // a video frame would change the run.
+  mj_copyData(view_.get(), model_.get(), data_.get());
+  mj_forward(model_.get(), view_.get());
+  return view_.get();
+}
+
 cv::Mat3b TrialCell::render_rgb(const std::string& camera) {
-  mj_forward(model_.get(), data_.get());
-  return renderer_->render(model_.get(), data_.get(), camera_id(model_.get(), camera), {false, true, false}).rgb;
+  return renderer_->render(model_.get(), view(), camera_id(model_.get(), camera), {false, true, false}).rgb;
 }
 
 trial::DepthFrame TrialCell::capture() {
-  mj_forward(model_.get(), data_.get());
-  const Frame frame = renderer_->render(model_.get(), data_.get(), camera_, {true, false, false});
+  const Frame frame = renderer_->render(model_.get(), view(), camera_, {true, false, false});
   trial::DepthFrame out;
   out.depth = synth::apply_depth_noise(config_.noise, frame.depth, camera_model_.intrinsics,
                                        detail::derive_seed(config_.noise_seed, frames_++));

@@ -130,6 +130,30 @@ TEST(SceneGeneration, AnObjectFlungOutOfTheCellIsStoppedAndRestsOnTheGround) {
   }
 }
 
+TEST(SceneGeneration, PicturesAndDepthFramesDoNotChangeTheRun) {
+  // A picture used to bring the simulation's own state up to date
+  // (mj_forward), which changed the solver's warm start: the first run of an
+  // experiment (the one whose scene is drawn for results/pictures) then went
+  // differently from the same run on its own.
+  sim::SceneGenConfig c;
+  c.objects = 4;
+  c.pool = kEasy;
+  sim::TrialCellConfig config;
+  config.sleep.enabled = false;  // keep the pile's contacts in the solver
+  auto a = sim::generate_scene(c, catalog(), 9, config);
+  auto b = sim::generate_scene(c, catalog(), 9, config);
+  for (int k = 0; k < 5; ++k) {
+    a->render_rgb("overview");
+    a->capture();
+    a->wait(0.05);
+    b->capture();
+    b->wait(0.05);
+  }
+  const mjModel* m = a->model();
+  for (int i = 0; i < m->nq; ++i) EXPECT_EQ(a->data()->qpos[i], b->data()->qpos[i]) << i;
+  for (int i = 0; i < m->nv; ++i) EXPECT_EQ(a->data()->qacc_warmstart[i], b->data()->qacc_warmstart[i]) << i;
+}
+
 TEST(TrialRun, ThreeSeparatedObjectsAreCleared) {
   const trial::Experiment e = separated_three();
   const auto jobs = trial::make_jobs({e});
@@ -173,6 +197,34 @@ TEST(TrialRun, TheSameSeedGivesTheSameAttemptLogAlsoOnThreads) {
   e.seed = 12;
   const auto other = trial::make_jobs({e});
   EXPECT_NE(trial::attempts_fingerprint(trial::run_jobs(other, catalog(), one)), a);
+}
+
+TEST(TrialRun, APlannersRunsDoNotDependOnPicturesOrOtherPlanners) {
+  // `binpick trial --planner gdi` must give the runs `binpick reproduce` does,
+  // though reproduce draws the scene of every experiment's first run and runs
+  // other planners first.
+  trial::Experiment e = separated_three();
+  e.scene.environment = "bin";
+  e.scene.arrangement = sim::Arrangement::kClutter;
+  e.scene.objects = 4;
+  e.sleep.enabled = false;  // the pile's contacts stay in the solver: the warm start matters
+  e.planners = {PlannerKind::kGdi};
+  trial::RunnerOptions alone;
+  alone.threads = 1;
+  const std::string a = trial::attempts_fingerprint(trial::run_jobs(trial::make_jobs({e}), catalog(), alone));
+  e.planners = {PlannerKind::kCentroid, PlannerKind::kGdi};
+  trial::RunnerOptions pictures = alone;
+  int drawn = 0;
+  pictures.on_cell = [&](const trial::RunJob& job, sim::TrialCell& cell) {
+    if (job.planner != PlannerKind::kGdi) return;
+    cell.render_rgb("overview");  // as the scene picture does
+    ++drawn;
+  };
+  const auto both = trial::run_jobs(trial::make_jobs({e}), catalog(), pictures);
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(drawn, 1);
+  EXPECT_EQ(trial::attempts_fingerprint({both[1]}), a);
+  EXPECT_GT(a.size(), 100u);
 }
 
 }  // namespace
