@@ -231,13 +231,21 @@ std::string TrialCell::penetrations(double depth_m) const {
 }
 
 mjData* TrialCell::view() {
-  // A copy brought up to date: mj_forward on the simulation's own state
-  // would change what its next step starts from (the solver's warm start,
-  // the bias forces the arm's gravity compensation reads), so a picture or
-  // a video frame would change the run.
-  mj_copyData(view_.get(), model_.get(), data_.get());
-  mj_forward(model_.get(), view_.get());
-  return view_.get();
+  // The pose now in a second mjData, with the kinematics a picture needs.
+  // mj_forward on the simulation's own state would change what its next
+  // step starts from (the solver's warm start, the bias forces the arm's
+  // gravity compensation reads, the poses the referee reads), so a picture
+  // or a video frame would change the run. (mj_copyData would also do, but
+  // it copies the whole arena, about 50 MB here, for every frame.)
+  const mjModel* m = model_.get();
+  mjData* v = view_.get();
+  v->time = data_->time;
+  std::copy(data_->qpos, data_->qpos + m->nq, v->qpos);
+  std::copy(data_->mocap_pos, data_->mocap_pos + 3 * m->nmocap, v->mocap_pos);
+  std::copy(data_->mocap_quat, data_->mocap_quat + 4 * m->nmocap, v->mocap_quat);
+  mj_kinematics(m, v);
+  mj_camlight(m, v);
+  return v;
 }
 
 cv::Mat3b TrialCell::render_rgb(const std::string& camera) {
