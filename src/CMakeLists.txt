@@ -76,7 +76,8 @@ target_link_libraries(binpick_experiments PUBLIC binpick::trial binpick::sim bin
 find_package(Threads REQUIRED)
 add_library(binpick_driver driver/tcp.cpp driver/rtde.cpp driver/dashboard.cpp driver/urscript.cpp driver/robotiq.cpp)
 add_library(binpick::driver ALIAS binpick_driver)
-target_link_libraries(binpick_driver PUBLIC binpick::core Threads::Threads PRIVATE binpick_warnings)
+target_include_directories(binpick_driver PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_link_libraries(binpick_driver PUBLIC Threads::Threads PRIVATE binpick_warnings)
 
 # The binpick command line.
 find_package(CLI11 REQUIRED)

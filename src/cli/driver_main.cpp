@@ -87,14 +87,20 @@ int main(int argc, char** argv) {
                                         binpick::kGitCommit + ")");
   app.require_subcommand(1);
   StatusOptions o;
+  const CLI::Validator kNotEmpty([](std::string& v) { return v.empty() ? std::string("an empty address") : std::string(); },
+                                 "ADDRESS");
   CLI::App* s = app.add_subcommand("status", "Ask the dashboard server (robot and safety mode), the RTDE interface "
                                              "(controller version, joints, TCP) and the gripper's URCap socket "
                                              "(activation, position, object) what state they are in");
-  s->add_option("--robot", o.robot, "The controller's address (host name or IPv4)")->required();
-  s->add_option("--gripper", o.gripper, "The gripper's address (default: the robot's; the URCap serves it)");
-  s->add_option("--dashboard-port", o.dashboard_port, "Dashboard server port")->capture_default_str();
-  s->add_option("--rtde-port", o.rtde_port, "RTDE port")->capture_default_str();
-  s->add_option("--gripper-port", o.gripper_port, "Robotiq URCap socket port")->capture_default_str();
+  s->add_option("--robot", o.robot, "The controller's address (host name or IPv4)")
+      ->required()
+      ->check(kNotEmpty);
+  s->add_option("--gripper", o.gripper, "The gripper's address (default: the robot's; the URCap serves it)")
+      ->check(kNotEmpty);
+  const CLI::Range port(1, 65535);
+  s->add_option("--dashboard-port", o.dashboard_port, "Dashboard server port")->check(port)->capture_default_str();
+  s->add_option("--rtde-port", o.rtde_port, "RTDE port")->check(port)->capture_default_str();
+  s->add_option("--gripper-port", o.gripper_port, "Robotiq URCap socket port")->check(port)->capture_default_str();
   s->add_flag("--no-gripper", o.no_gripper, "Do not ask the gripper");
   s->add_option("--timeout-ms", o.timeout_ms, "Longest wait for a connection or a reply [ms]")
       ->check(CLI::Range(10, 60000))

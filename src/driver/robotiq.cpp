@@ -70,13 +70,31 @@ void RobotiqGripper::fail(const std::string& line, const std::string& reply, con
   throw RobotiqError(message);
 }
 
-std::string RobotiqGripper::request(const std::string& line) {
+std::string RobotiqGripper::request(const std::string& line, Reply reply) {
   try {
     stream_.send(line + "\n", timeout_);
-    return stream_.read_line(timeout_);
-  } catch (const ConnectionError&) {
+    std::string r;
+    if (reply == Reply::kLine) {
+      do r = stream_.read_line(timeout_);
+      while (r.empty());  // a line end left over from an "ack\n"
+      return r;
+    }
+    // The URCap acknowledges a SET with the three bytes "ack" and no line
+    // end, as common drivers read it; a line end before it (from a gripper
+    // that does end it) is skipped, and one after up to 3 bytes ends it.
+    while (r.size() < 3) {
+      char c = 0;
+      stream_.receive(&c, 1, timeout_);
+      if (c == '\n' || c == '\r') {
+        if (r.empty()) continue;
+        break;
+      }
+      r += c;
+    }
+    return r;
+  } catch (const ConnectionError& e) {
     stream_.close();
-    throw;
+    throw ConnectionError(std::string(e.what()) + " (waiting for the reply to " + quoted(line) + ")");
   }
 }
 
@@ -84,7 +102,7 @@ void RobotiqGripper::set(const std::string& assignments) {
   if (assignments.empty() || assignments.find_first_of("\r\n") != std::string::npos)
     throw std::invalid_argument("robotiq: SET needs assignments on one line, got " + quoted(assignments));
   const std::string line = "SET " + assignments;
-  const std::string reply = request(line);
+  const std::string reply = request(line, Reply::kAck);
   if (reply != "ack") fail(line, reply, "was not acknowledged");
 }
 
@@ -92,7 +110,7 @@ int RobotiqGripper::get(const std::string& var) {
   if (var.size() != 3 || !std::all_of(var.begin(), var.end(), [](char c) { return c >= 'A' && c <= 'Z'; }))
     throw std::invalid_argument("robotiq: a variable is three capital letters, got " + quoted(var));
   const std::string line = "GET " + var;
-  const std::string reply = request(line);
+  const std::string reply = request(line, Reply::kLine);
   // "<var> <n>", n in 0..255
   int value = -1;
   if (reply.size() > var.size() + 1 && reply.compare(0, var.size(), var) == 0 && reply[var.size()] == ' ') {
@@ -107,6 +125,14 @@ int RobotiqGripper::get(const std::string& var) {
 void RobotiqGripper::activate(Milliseconds timeout, Milliseconds poll) {
   if (poll.count() <= 0) throw std::invalid_argument("robotiq: activate's poll period must be > 0 ms");
   const auto deadline = Clock::now() + timeout;
+  if (get("STA") == 3) return;  // already active (a reset would drop what it holds)
+  // A gripper with ACT 1 that is not active (after a fault or an emergency
+  // stop) ignores ACT 1: reset it first, as Robotiq's own URCap does.
+  set("ACT 0");
+  for (int status = get("STA"); status != 0; status = get("STA"))
+    if (!pause_before_next_poll(deadline, poll))
+      throw RobotiqError(endpoint() + ": robotiq: no reset within " + std::to_string(timeout.count()) +
+                         " ms (GET STA: " + std::to_string(status) + ")");
   set("ACT 1");
   set("GTO 1");
   for (;;) {

@@ -487,7 +487,7 @@ Recipe RtdeClient::parse_setup_reply(const std::vector<std::string>& names, cons
   return recipe;
 }
 
-const Recipe& RtdeClient::setup_outputs(const std::vector<std::string>& names, double frequency_hz) {
+Recipe RtdeClient::setup_outputs(const std::vector<std::string>& names, double frequency_hz) {
   if (!(std::isfinite(frequency_hz) && frequency_hz > 0.0 && frequency_hz <= kMaxFrequencyHz)) {
     throw std::invalid_argument("rtde: output frequency_hz must be in (0, " + format_number(kMaxFrequencyHz) +
                                 "], got " + format_number(frequency_hz));

@@ -41,6 +41,7 @@ std::string errno_text() { return std::strerror(errno); }
 
 TcpStream TcpStream::connect(const std::string& host, std::uint16_t port, Milliseconds timeout) {
   const std::string endpoint = host + ":" + std::to_string(port);
+  if (host.empty()) throw ConnectionError(endpoint + ": no host given");
   addrinfo hints{};
   hints.ai_family = AF_INET;
   hints.ai_socktype = SOCK_STREAM;
@@ -139,6 +140,7 @@ std::string TcpStream::read_line(Milliseconds timeout, std::size_t max_size) {
   for (;;) {
     const std::size_t end = buffer_.find('\n');
     if (end != std::string::npos) {
+      if (end > max_size) fail("a line longer than " + std::to_string(max_size) + " bytes");
       std::string line = buffer_.substr(0, end);
       buffer_.erase(0, end + 1);
       if (!line.empty() && line.back() == '\r') line.pop_back();

@@ -72,24 +72,24 @@ std::string movej(const Joints& q, double accel_rad_s2, double speed_rad_s) {
   const std::string joints = list(q, "movej: q");
   check_positive(accel_rad_s2, "movej: accel_rad_s2");
   check_positive(speed_rad_s, "movej: speed_rad_s");
-  return "movej(" + joints + ", a=" + number(accel_rad_s2, "") + ", v=" + number(speed_rad_s, "") + ")";
+  return "movej(" + joints + ", a=" + number(accel_rad_s2, "movej: a") + ", v=" + number(speed_rad_s, "movej: v") + ")";
 }
 
 std::string movel(const Pose& pose, double accel_m_s2, double speed_m_s) {
   const std::string p = list(pose, "movel: pose");
   check_positive(accel_m_s2, "movel: accel_m_s2");
   check_positive(speed_m_s, "movel: speed_m_s");
-  return "movel(p" + p + ", a=" + number(accel_m_s2, "") + ", v=" + number(speed_m_s, "") + ")";
+  return "movel(p" + p + ", a=" + number(accel_m_s2, "movel: a") + ", v=" + number(speed_m_s, "movel: v") + ")";
 }
 
 std::string stopj(double accel_rad_s2) {
   check_positive(accel_rad_s2, "stopj: accel_rad_s2");
-  return "stopj(" + number(accel_rad_s2, "") + ")";
+  return "stopj(" + number(accel_rad_s2, "stopj: a") + ")";
 }
 
 std::string stopl(double accel_m_s2) {
   check_positive(accel_m_s2, "stopl: accel_m_s2");
-  return "stopl(" + number(accel_m_s2, "") + ")";
+  return "stopl(" + number(accel_m_s2, "stopl: a") + ")";
 }
 
 std::string program(const std::string& name, const std::vector<std::string>& lines) {
@@ -132,7 +132,7 @@ std::string guarded_descent(const GuardedDescent& g, const std::string& name) {
   velocity += "0, 0, 0]";
   return program(name, {
       "write_output_integer_register(" + status + ", " + std::to_string(int(GuardedOutcome::kRunning)) + ")",
-      "target = p[" + number(g.target_m[0], "") + ", " + number(g.target_m[1], "") + ", " + number(g.target_m[2], "") +
+      "target = p[" + number(g.target_m[0], "guarded_descent: target_m[0]") + ", " + number(g.target_m[1], "guarded_descent: target_m[1]") + ", " + number(g.target_m[2], "guarded_descent: target_m[2]") +
           ", 0, 0, 0]",
       "f0 = get_tcp_force()",
       "contact_force = 0.0",
@@ -143,18 +143,18 @@ std::string guarded_descent(const GuardedDescent& g, const std::string& name) {
       "  d = point_dist(tcp, target)",
       "  f = get_tcp_force()",
       "  contact_force = norm([f[0] - f0[0], f[1] - f0[1], f[2] - f0[2]])",
-      "  if contact_force > " + number(g.force_limit_n, "") + ":",
+      "  if contact_force > " + number(g.force_limit_n, "guarded_descent: force_limit_n") + ":",
       "    outcome = " + std::to_string(int(GuardedOutcome::kContact)),
-      "  elif d < " + number(g.tolerance_m, "") + ":",
+      "  elif d < " + number(g.tolerance_m, "guarded_descent: tolerance_m") + ":",
       "    outcome = " + std::to_string(int(GuardedOutcome::kArrived)),
       "  elif steps >= " + std::to_string(steps) + ":",
       "    outcome = " + std::to_string(int(GuardedOutcome::kTimedOut)),
       "  else:",
       "    v = " + speed,
-      "    if d < " + number(g.speed_m_s * kSlowdown_s, "") + ":",
-      "      v = d / " + number(kSlowdown_s, ""),
+      "    if d < " + number(g.speed_m_s * kSlowdown_s, "guarded_descent: speed_m_s") + ":",
+      "      v = d / " + number(kSlowdown_s, "slowdown"),
       "    end",
-      "    speedl(" + velocity + ", " + accel + ", " + number(kCycle_s, "") + ")",
+      "    speedl(" + velocity + ", " + accel + ", " + number(kCycle_s, "cycle") + ")",
       "    steps = steps + 1",
       "  end",
       "end",

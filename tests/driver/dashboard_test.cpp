@@ -188,7 +188,7 @@ TEST(Dashboard, ASilentServerIsATimeoutNotAHang) {
     EXPECT_TRUE(contains(e.what(), "timed out")) << e.what();
   }
   fake.set_faults(FakeFaults());
-  DashboardClient dash = connect_to(fake, 300ms);
+  DashboardClient dash = connect_to(fake, 2000ms);
   fake.set_faults(faults);
   EXPECT_THROW(dash.robot_mode(), ConnectionError);
   EXPECT_FALSE(dash.is_open());  // out of step: closed

@@ -20,7 +20,8 @@ struct Result {
 
 Result run(const std::string& args) {
   Result r;
-  const std::string command = std::string(BINPICK_DRIVER_EXE) + " " + args + " 2>&1";
+  // coreutils' timeout: a hang is a failure (exit 124), not a stuck test.
+  const std::string command = "timeout 60 " + std::string(BINPICK_DRIVER_EXE) + " " + args + " 2>&1";
   FILE* p = popen(command.c_str(), "r");
   if (p == nullptr) return r;
   std::array<char, 512> chunk{};
@@ -75,6 +76,8 @@ TEST(DriverCli, AnInterfaceThatDoesNotAnswerIsExit2NamingIt) {
 
 TEST(DriverCli, BadUsageIsExit2) {
   EXPECT_EQ(run("status").code, 2);                              // --robot missing
+  EXPECT_EQ(run("status --robot ''").code, 2);                   // empty
+  EXPECT_EQ(run("status --robot x --rtde-port 0").code, 2);      // no such port
   EXPECT_EQ(run("status --robot x --timeout-ms 0").code, 2);     // out of range
   EXPECT_EQ(run("fly").code, 2);
   const Result help = run("--help");

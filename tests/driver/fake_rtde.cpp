@@ -77,15 +77,16 @@ void FakeRtdeServer::set_output(const std::string& name, const rtde::Value& valu
 }
 
 void FakeRtdeServer::set_state(const rtde::RobotState& s) {
-  set_output("timestamp", s.timestamp_s);
-  set_output("actual_q", s.q_rad);
-  set_output("actual_qd", s.qd_rad_s);
-  set_output("actual_TCP_pose", s.tcp_pose);
-  set_output("actual_TCP_force", s.tcp_force);
-  set_output("robot_mode", s.robot_mode);
-  set_output("safety_mode", s.safety_mode);
-  set_output("runtime_state", s.runtime_state);
-  set_output("speed_scaling", s.speed_scaling);
+  std::lock_guard<std::mutex> lock(mutex_);  // once: a package never mixes two states
+  state_["timestamp"] = s.timestamp_s;
+  state_["actual_q"] = s.q_rad;
+  state_["actual_qd"] = s.qd_rad_s;
+  state_["actual_TCP_pose"] = s.tcp_pose;
+  state_["actual_TCP_force"] = s.tcp_force;
+  state_["robot_mode"] = s.robot_mode;
+  state_["safety_mode"] = s.safety_mode;
+  state_["runtime_state"] = s.runtime_state;
+  state_["speed_scaling"] = s.speed_scaling;
 }
 
 void FakeRtdeServer::set_controller_version(const rtde::ControllerVersion& version) {
@@ -162,7 +163,9 @@ void FakeRtdeServer::serve(TcpStream& client) {
   while (!stop_) {
     Milliseconds wait = kPoll;
     if (session.started) {
-      const auto until_send = std::chrono::duration_cast<Milliseconds>(session.next_send - Clock::now());
+      // Rounded up: a wait truncated to 0 ms would spin for the last
+      // fraction of every period.
+      const auto until_send = std::chrono::ceil<Milliseconds>(session.next_send - Clock::now());
       wait = std::clamp(until_send, Milliseconds(0), kPoll);
     }
     if (client.readable(wait)) handle(client, session, rtde::read_message(client, kTimeout));

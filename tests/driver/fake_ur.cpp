@@ -99,7 +99,7 @@ void LineServer::serve(TcpStream& client) {
         now = faults_;
       }
       if (now.silent) continue;
-      client.send((now.garbage ? std::string(FakeFaults::kGarbage) : handler_(line)) + "\n", kIo);
+      client.send(now.garbage ? std::string(FakeFaults::kGarbage) + "\n" : handler_(line), kIo);
       ++answered;
     }
   } catch (const ConnectionError&) {
@@ -113,7 +113,7 @@ FakeDashboard::FakeDashboard(Options options)
     : options_(options),
       mode_(options.mode),
       unlock_refusals_(options.unlock_refusals),
-      server_(options.greeting, [this](const std::string& line) { return answer(line); }) {}
+      server_(options.greeting, [this](const std::string& line) { return answer(line) + "\n"; }) {}
 
 void FakeDashboard::set_protective_stop(bool on) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -217,7 +217,12 @@ FakeRobotiq::FakeRobotiq(Options options)
     : options_(options),
       vars_{{"ACT", 0}, {"GTO", 0}, {"POS", 0}, {"SPE", 0}, {"FOR", 0},
             {"PRE", 0}, {"STA", 0}, {"OBJ", 0}, {"FLT", 0}},
-      server_("", [this](const std::string& line) { return answer(line); }) {}
+      server_("", [this](const std::string& line) {
+        // The URCap acknowledges a SET with the bare bytes "ack"; GET replies
+        // are lines.
+        const std::string reply = answer(line);
+        return reply == "ack" ? reply : reply + "\n";
+      }) {}
 
 void FakeRobotiq::set_object_at(int counts) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -227,6 +232,12 @@ void FakeRobotiq::set_object_at(int counts) {
 int FakeRobotiq::var(const std::string& name) const {
   std::lock_guard<std::mutex> lock(mutex_);
   return name == "POS" ? position_ : vars_.at(name);
+}
+
+void FakeRobotiq::fault() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  activating_ = 0;
+  vars_["STA"] = 0;
 }
 
 void FakeRobotiq::step() {

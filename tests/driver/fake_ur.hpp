@@ -33,6 +33,7 @@ struct FakeFaults {
 /// each line received with handler(line), on its own thread.
 class LineServer {
  public:
+  /// The reply's bytes, line end included (the URCap's "ack" has none).
   using Handler = std::function<std::string(const std::string& line)>;
   LineServer(std::string greeting, Handler handler);
   ~LineServer();
@@ -136,6 +137,9 @@ class FakeRobotiq {
   std::vector<std::string> lines() const { return server_.lines(); }
   void set_object_at(int counts);
   int var(const std::string& name) const;  ///< the value GET <name> would give now
+  /// A fault or an emergency stop: not active any more (STA 0), ACT stays
+  /// 1, so SET ACT 1 alone does nothing until a reset (SET ACT 0).
+  void fault();
 
  private:
   std::string answer(const std::string& line);

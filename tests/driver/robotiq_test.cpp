@@ -54,11 +54,30 @@ TEST(Robotiq, ActivatesAndWaitsUntilActive) {
   EXPECT_EQ(fake.var("ACT"), 1);
   EXPECT_EQ(fake.var("GTO"), 1);
   const auto lines = fake.lines();
-  ASSERT_GE(lines.size(), 4u);
-  EXPECT_EQ(lines[0], "SET ACT 1");
-  EXPECT_EQ(lines[1], "SET GTO 1");
+  ASSERT_GE(lines.size(), 6u);
+  EXPECT_EQ(lines[0], "GET STA");  // 0: not active
+  EXPECT_EQ(lines[1], "SET ACT 0");  // reset first
   EXPECT_EQ(lines[2], "GET STA");
+  EXPECT_EQ(lines[3], "SET ACT 1");
+  EXPECT_EQ(lines[4], "SET GTO 1");
   EXPECT_EQ(lines.back(), "GET STA");
+  // Active already: nothing is reset (it would drop what the fingers hold).
+  const std::size_t sent = lines.size();
+  gripper.activate(1000ms, 1ms);
+  ASSERT_EQ(fake.lines().size(), sent + 1);
+  EXPECT_EQ(fake.lines().back(), "GET STA");
+}
+
+TEST(Robotiq, AGripperStuckWithActOneIsResetThenActivated) {
+  FakeRobotiq fake;
+  {
+    RobotiqGripper first = connect_to(fake);
+    first.set("ACT 1");  // activating...
+  }
+  fake.fault();  // ...then a fault: ACT 1, not active; SET ACT 1 alone does nothing
+  RobotiqGripper gripper = connect_to(fake);
+  gripper.activate(1000ms, 1ms);
+  EXPECT_EQ(fake.var("STA"), 3);
 }
 
 TEST(Robotiq, ACloseStopsOnAnObjectAndHoldsIt) {
@@ -130,12 +149,12 @@ TEST(Robotiq, AGarbageReplyIsAnErrorQuotingTheRequest) {
   FakeFaults faults;
   faults.garbage = true;
   fake.set_faults(faults);
-  RobotiqGripper gripper = connect_to(fake, 300ms);
+  RobotiqGripper gripper = connect_to(fake, 2000ms);
   try {
     gripper.activate(500ms, 1ms);
     FAIL() << "no error";
   } catch (const RobotiqError& e) {
-    EXPECT_TRUE(contains(e.what(), "\"SET ACT 1\"")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "\"GET STA\"")) << e.what();
     EXPECT_TRUE(contains(e.what(), FakeFaults::kGarbage)) << e.what();
     EXPECT_TRUE(contains(e.what(), "127.0.0.1:" + std::to_string(fake.port()))) << e.what();
   }
@@ -144,7 +163,7 @@ TEST(Robotiq, AGarbageReplyIsAnErrorQuotingTheRequest) {
 
 TEST(Robotiq, AReplyForAnotherVariableIsAnError) {
   FakeRobotiq fake;
-  RobotiqGripper gripper = connect_to(fake, 300ms);
+  RobotiqGripper gripper = connect_to(fake, 2000ms);
   EXPECT_THROW(gripper.get("XYZ"), RobotiqError);  // the fake answers "?"
   EXPECT_THROW(gripper.get("pos"), std::invalid_argument);
 }
@@ -167,10 +186,16 @@ TEST(Robotiq, ASilentGripperIsATimeoutNotAHang) {
 TEST(Robotiq, AClosedConnectionIsAnError) {
   FakeRobotiq fake;
   FakeFaults faults;
-  faults.close_after_lines = 1;  // answers SET ACT 1, then hangs up
+  faults.close_after_lines = 1;  // answers GET STA, then hangs up
   fake.set_faults(faults);
-  RobotiqGripper gripper = connect_to(fake, 300ms);
-  EXPECT_THROW(gripper.activate(500ms, 1ms), ConnectionError);
+  RobotiqGripper gripper = connect_to(fake, 2000ms);
+  try {
+    gripper.activate(500ms, 1ms);
+    FAIL() << "no error";
+  } catch (const ConnectionError& e) {
+    EXPECT_TRUE(contains(e.what(), "closed")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "\"SET ACT 0\"")) << e.what();  // the request it waited for
+  }
   EXPECT_FALSE(gripper.is_open());
 }
 

@@ -1,6 +1,8 @@
 // Blocking TCP with deadlines, on loopback.
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <string>
 #include <thread>
 
 #include "binpick/driver/tcp.hpp"
@@ -10,9 +12,36 @@ namespace {
 
 using namespace std::chrono_literals;
 
+// The other end on a thread of its own. An exception there is kept and
+// reported by join() (it would otherwise end the whole test program), and a
+// test that fails before join() still joins the thread.
+class Peer {
+ public:
+  explicit Peer(std::function<void()> body)
+      : thread_([this, body = std::move(body)] {
+          try {
+            body();
+          } catch (const std::exception& e) {
+            error_ = e.what();
+          }
+        }) {}
+  ~Peer() {
+    if (thread_.joinable()) thread_.join();
+  }
+  /// Joins; "" if the peer's side went through.
+  std::string join() {
+    thread_.join();
+    return error_;
+  }
+
+ private:
+  std::string error_;
+  std::thread thread_;
+};
+
 TEST(Tcp, BytesAndLinesGoBothWays) {
   TcpListener listener;
-  std::thread peer([&] {
+  Peer peer([&] {
     TcpStream s = listener.accept(2000ms);
     s.send("hello\r\nworld\npartial", 1000ms);
     char four[4];
@@ -29,7 +58,7 @@ TEST(Tcp, BytesAndLinesGoBothWays) {
   char back[4];
   c.receive(back, 4, 1000ms);
   EXPECT_EQ(std::string(back, 4), "ping");
-  peer.join();
+  EXPECT_EQ(peer.join(), "");
 }
 
 TEST(Tcp, ASilentPeerIsATimeoutNamingTheEndpoint) {
@@ -49,12 +78,12 @@ TEST(Tcp, ASilentPeerIsATimeoutNamingTheEndpoint) {
 
 TEST(Tcp, APeerThatClosesMidMessageIsAnError) {
   TcpListener listener;
-  std::thread peer([&] {
+  Peer peer([&] {
     TcpStream s = listener.accept(2000ms);
     s.send("ab", 1000ms);
   });  // closes
   TcpStream c = TcpStream::connect("127.0.0.1", listener.port(), 1000ms);
-  peer.join();
+  ASSERT_EQ(peer.join(), "");
   char four[4];
   try {
     c.receive(four, 4, 1000ms);
@@ -71,12 +100,12 @@ TEST(Tcp, NobodyListeningIsAConnectionError) {
     port = listener.port();
   }  // closed: the port refuses
   EXPECT_THROW(TcpStream::connect("127.0.0.1", port, 500ms), ConnectionError);
-  EXPECT_THROW(TcpStream::connect("no-such-host.invalid", 30004, 500ms), ConnectionError);
+  EXPECT_THROW(TcpStream::connect("", 30004, 500ms), ConnectionError);  // no address (and no DNS query)
 }
 
 TEST(Tcp, AnOverlongLineIsAnError) {
   TcpListener listener;
-  std::thread peer([&] {
+  Peer peer([&] {
     TcpStream s = listener.accept(2000ms);
     s.send(std::string(100, 'x'), 1000ms);
     s.readable(1000ms);
@@ -84,7 +113,7 @@ TEST(Tcp, AnOverlongLineIsAnError) {
   TcpStream c = TcpStream::connect("127.0.0.1", listener.port(), 1000ms);
   EXPECT_THROW(c.read_line(1000ms, 10), ConnectionError);
   c.close();
-  peer.join();
+  EXPECT_EQ(peer.join(), "");
 }
 
 }  // namespace

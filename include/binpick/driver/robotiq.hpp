@@ -69,7 +69,8 @@ class RobotiqGripper {
   void close() { stream_.close(); }
   const std::string& endpoint() const { return stream_.endpoint(); }
 
-  /// SET ACT 1, SET GTO 1, then polls GET STA every `poll` until 3 (active);
+  /// Nothing if already active (GET STA 3); else resets (SET ACT 0, GET STA
+  /// until 0), then SET ACT 1, SET GTO 1 and polls GET STA every `poll` until 3 (active);
   /// a RobotiqError if it is not within `timeout` (activation moves the
   /// fingers through their stroke: a few seconds on a real gripper).
   void activate(Milliseconds timeout, Milliseconds poll = Milliseconds(20));
@@ -96,7 +97,8 @@ class RobotiqGripper {
   void set(const std::string& assignments);
 
  private:
-  std::string request(const std::string& line);
+  enum class Reply { kLine, kAck };
+  std::string request(const std::string& line, Reply reply);
   [[noreturn]] void fail(const std::string& line, const std::string& reply, const std::string& why);
 
   TcpStream stream_;

@@ -255,7 +255,7 @@ class RtdeClient {
   /// at `frequency_hz`, (0, 500] (a CB3 streams at 125 Hz at most). Throws
   /// std::invalid_argument for a bad frequency or name, RtdeError naming
   /// the variable the controller does not know (NOT_FOUND).
-  const Recipe& setup_outputs(const std::vector<std::string>& names, double frequency_hz);
+  Recipe setup_outputs(const std::vector<std::string>& names, double frequency_hz);
   /// Sets up an input recipe (e.g. "input_double_register_0",
   /// "speed_slider_mask"); the returned recipe is the handle for
   /// send_inputs(). RtdeError naming the variable if the controller does

@@ -29,7 +29,9 @@ class TcpStream {
  public:
   TcpStream() = default;
   /// Connects to host:port (a name or a dotted address), waiting at most
-  /// `timeout`. Nagle is off: the protocols send small requests.
+  /// `timeout` for the connection (looking a name up waits as long as the
+  /// system's resolver does: give cells addresses). Nagle is off: the
+  /// protocols send small requests.
   static TcpStream connect(const std::string& host, std::uint16_t port, Milliseconds timeout);
   TcpStream(TcpStream&& other) noexcept;
   TcpStream& operator=(TcpStream&& other) noexcept;
