@@ -74,10 +74,10 @@ target_link_libraries(binpick_experiments PUBLIC binpick::trial binpick::sim bin
 # dashboard and secondary (URScript) interfaces and the Robotiq gripper's
 # URCap socket, over blocking TCP with deadlines (POSIX sockets).
 find_package(Threads REQUIRED)
-add_library(binpick_driver driver/tcp.cpp driver/rtde.cpp driver/dashboard.cpp driver/urscript.cpp driver/robotiq.cpp)
+add_library(binpick_driver driver/tcp.cpp driver/rtde.cpp driver/dashboard.cpp driver/urscript.cpp driver/robotiq.cpp
+  driver/gripper.cpp)
 add_library(binpick::driver ALIAS binpick_driver)
-target_include_directories(binpick_driver PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(binpick_driver PUBLIC Threads::Threads PRIVATE binpick_warnings)
+target_link_libraries(binpick_driver PUBLIC binpick::trial Threads::Threads PRIVATE binpick_warnings)
 
 # The binpick command line.
 find_package(CLI11 REQUIRED)

@@ -421,6 +421,9 @@ Bytes RtdeClient::request(MessageType type, const Bytes& payload) {
   write(type, payload);
   const auto deadline = Clock::now() + timeout_;
   for (;;) {
+    // A stream of data packages must not keep the wait going past the deadline.
+    if (Clock::now() >= deadline)
+      fail_and_close("no reply to " + message_name(type) + " within " + std::to_string(timeout_.count()) + " ms");
     Message m = read(std::max(Milliseconds(1), std::chrono::duration_cast<Milliseconds>(deadline - Clock::now())));
     if (m.type == type) return std::move(m.payload);
     if (m.type == MessageType::kTextMessage) {

@@ -112,7 +112,8 @@ class TrialCell final : public trial::DepthSource,
   enum class Part : unsigned char { kEnvironment, kArm, kGripper, kLeftFinger, kRightFinger, kObject };
   void step();
   void after_step();
-  /// The state now, fully computed, in view_ (data_ is left untouched).
+  /// The pose now with its kinematics (all a picture needs), in view_;
+  /// data_ is left untouched.
   mjData* view();
   void drive_gripper(double target_opening_m, double force_n);
   std::string contact_text(int contact) const;
@@ -123,7 +124,7 @@ class TrialCell final : public trial::DepthSource,
   TrialCellConfig config_;
   ModelPtr model_;
   DataPtr data_;
-  DataPtr view_;  ///< a copy of data_ for pictures and depth frames (see view())
+  DataPtr view_;  ///< data_'s pose for pictures and depth frames (see view())
   std::unique_ptr<SimArm> arm_;
   std::unique_ptr<Sleep> sleep_;
   std::unique_ptr<Renderer> renderer_;
