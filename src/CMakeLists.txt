@@ -75,9 +75,9 @@ target_link_libraries(binpick_experiments PUBLIC binpick::trial binpick::sim bin
 # URCap socket, over blocking TCP with deadlines (POSIX sockets).
 find_package(Threads REQUIRED)
 add_library(binpick_driver driver/tcp.cpp driver/rtde.cpp driver/dashboard.cpp driver/urscript.cpp driver/robotiq.cpp
-  driver/gripper.cpp)
+  driver/gripper.cpp driver/arm.cpp)
 add_library(binpick::driver ALIAS binpick_driver)
-target_link_libraries(binpick_driver PUBLIC binpick::trial Threads::Threads PRIVATE binpick_warnings)
+target_link_libraries(binpick_driver PUBLIC binpick::trial binpick::robot Threads::Threads PRIVATE binpick_warnings)
 
 # The binpick command line.
 find_package(CLI11 REQUIRED)

@@ -558,6 +558,12 @@ DataPackage RtdeClient::receive(Milliseconds timeout) {
   }
 }
 
+DataPackage RtdeClient::receive_latest(Milliseconds timeout) {
+  DataPackage latest = receive(timeout);
+  while (stream_.is_open() && stream_.readable(Milliseconds(0))) latest = receive(timeout_);
+  return latest;
+}
+
 void RtdeClient::send_inputs(const Recipe& recipe, const std::vector<Value>& values) {
   const auto known = inputs_.find(recipe.id);
   if (known == inputs_.end() || known->second.types != recipe.types)

@@ -49,6 +49,8 @@ const std::map<std::string, FakeRtdeServer::Variable>& FakeRtdeServer::variables
     for (int i = 0; i < 24; ++i) {
       t["input_double_register_" + std::to_string(i)] = {ValueType::kDouble, true};
       t["input_int_register_" + std::to_string(i)] = {ValueType::kInt32, true};
+      t["output_int_register_" + std::to_string(i)] = {ValueType::kInt32, false};
+      t["output_double_register_" + std::to_string(i)] = {ValueType::kDouble, false};
     }
     return t;
   }();

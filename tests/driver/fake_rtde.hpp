@@ -32,7 +32,9 @@ class FakeRtdeServer {
   /// The variables the fake knows: the outputs of rtde::kStateOutputs and
   /// actual_digital_input_bits, input_double_register_0..23,
   /// input_int_register_0..23, input_bit_registers0_to_31,
-  /// speed_slider_mask, speed_slider_fraction.
+  /// speed_slider_mask, speed_slider_fraction, and the outputs
+  /// output_int_register_0..23 (INT32) and output_double_register_0..23
+  /// (DOUBLE), which a URScript program writes on the real controller.
   static const std::map<std::string, Variable>& variables();
 
   FakeRtdeServer();

@@ -271,6 +271,12 @@ class RtdeClient {
   /// came in time (the connection stays open if nothing at all arrived),
   /// RtdeError for a package of an unknown recipe or of the wrong size.
   DataPackage receive(Milliseconds timeout);
+  /// The newest package: waits at most `timeout` for one (as receive()),
+  /// then takes every further package already readable (each completed
+  /// within the connect() timeout) and returns the last, so that a client
+  /// that has not read for a while gets the state as it is now rather than
+  /// the oldest buffered one. Throws as receive() does.
+  DataPackage receive_latest(Milliseconds timeout);
   /// Sends one input package of `recipe` (from setup_inputs), the values in
   /// its order. Throws std::invalid_argument if the recipe is not one of
   /// this connection's input recipes or the values do not match it.
