@@ -74,10 +74,12 @@ target_link_libraries(binpick_experiments PUBLIC binpick::trial binpick::sim bin
 # dashboard and secondary (URScript) interfaces and the Robotiq gripper's
 # URCap socket, over blocking TCP with deadlines (POSIX sockets).
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FREENECT REQUIRED IMPORTED_TARGET libfreenect)  # Debian's libfreenect-dev
 add_library(binpick_driver driver/tcp.cpp driver/rtde.cpp driver/dashboard.cpp driver/urscript.cpp driver/robotiq.cpp
-  driver/gripper.cpp driver/arm.cpp)
+  driver/gripper.cpp driver/arm.cpp driver/kinect.cpp)
 add_library(binpick::driver ALIAS binpick_driver)
-target_link_libraries(binpick_driver PUBLIC binpick::trial binpick::robot Threads::Threads PRIVATE binpick_warnings)
+target_link_libraries(binpick_driver PUBLIC binpick::trial binpick::robot Threads::Threads PRIVATE PkgConfig::FREENECT freenect_sync binpick_warnings)
 
 # The binpick command line.
 find_package(CLI11 REQUIRED)
@@ -93,4 +95,4 @@ target_link_libraries(binpick PRIVATE binpick::core binpick::io binpick::synthet
 add_executable(binpick-driver cli/driver_main.cpp)
 add_dependencies(binpick-driver binpick_version_header)
 target_include_directories(binpick-driver PRIVATE ${BINPICK_GENERATED_DIR})
-target_link_libraries(binpick-driver PRIVATE binpick::driver CLI11::CLI11 binpick_warnings)
+target_link_libraries(binpick-driver PRIVATE binpick::driver binpick::io CLI11::CLI11 binpick_warnings)

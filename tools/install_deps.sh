@@ -15,6 +15,8 @@ packages=(
   libmujoco-dev libqhull-dev libosmesa6-dev libmujoco-samples
   # Importing user meshes: assimp reads them, HACD (Bullet extras) decomposes them.
   libassimp-dev libbullet-extras-dev
+  # The real cell: the Kinect V1 through libfreenect (pkg-config finds it).
+  libfreenect-dev
 )
 
 missing=()

@@ -1,7 +1,9 @@
 // binpick-driver: the real cell's side of binpick (a UR5 on a CB3 controller,
-// a Robotiq 2F-85 on its URCap socket). This first form checks the cell:
+// a Robotiq 2F-85 on its URCap socket, a Kinect V1). This first form checks
+// the cell:
 // `binpick-driver status` asks the dashboard server, the RTDE interface and
-// the gripper what state they are in. Exit codes: 0 every interface
+// the gripper what state they are in; `binpick-driver capture` takes a depth
+// frame from the Kinect for `binpick plan`. Exit codes: 0 every interface
 // answered, 2 bad usage or an interface that did not answer properly.
 #include <cstdio>
 #include <iostream>
@@ -10,8 +12,12 @@
 #include <CLI/CLI.hpp>
 
 #include "binpick/driver/dashboard.hpp"
+#include "binpick/driver/kinect.hpp"
 #include "binpick/driver/robotiq.hpp"
 #include "binpick/driver/rtde.hpp"
+#include "binpick/io/camera_io.hpp"
+#include "binpick/io/depth_io.hpp"
+#include "binpick/io/results_io.hpp"
 #include "binpick/version.hpp"
 
 namespace {
@@ -75,12 +81,35 @@ int status(const StatusOptions& o) {
   return 0;
 }
 
+struct CaptureOptions {
+  std::string out;     ///< folder for depth.png and camera.yaml
+  std::string camera;  ///< camera YAML with the calibrated intrinsics and pose ("" = Kinect V1 defaults)
+  int device = 0;
+};
+
+int capture(const CaptureOptions& o) {
+  KinectConfig config;
+  config.device_index = o.device;
+  if (!o.camera.empty()) config.camera = binpick::io::read_camera_yaml(o.camera);
+  KinectDepth kinect(config);
+  const binpick::trial::DepthFrame frame = kinect.capture();
+  binpick::io::OutputSet files;
+  files.add("depth.png", binpick::io::encode_depth_png(frame.depth, 0.001));
+  files.add("camera.yaml", binpick::io::camera_yaml(frame.camera, "kinect"));
+  files.commit(o.out);
+  const binpick::DepthSummary summary = binpick::summarize_depth(frame.depth);
+  std::cout << "wrote " << o.out << "/depth.png (uint16 mm, 0 = no data; " << summary.valid << " valid pixels) and "
+            << o.out << "/camera.yaml\n"
+            << "plan on it: binpick plan --depth " << o.out << "/depth.png --intrinsics " << o.out << "/camera.yaml\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"binpick-driver: the real cell's side of binpick (UR5 on a CB3 controller, Robotiq 2F-85 gripper), "
-               "linking the same grasp core as the simulator. This version checks the cell's interfaces; the pick "
-               "loop on hardware is still to come.\nExit codes: 0 success, 2 bad usage or an interface that did not "
+               "linking the same grasp core as the simulator. This version checks the cell's interfaces (status) and "
+               "takes Kinect depth frames for binpick plan (capture); the pick loop on hardware is still to come.\nExit codes: 0 success, 2 bad usage or an interface that did not "
                "answer properly.",
                "binpick-driver"};
   app.set_version_flag("--version", std::string("binpick-driver ") + binpick::kVersion + " (commit " +
@@ -105,13 +134,21 @@ int main(int argc, char** argv) {
   s->add_option("--timeout-ms", o.timeout_ms, "Longest wait for a connection or a reply [ms]")
       ->check(CLI::Range(10, 60000))
       ->capture_default_str();
+  CaptureOptions c;
+  CLI::App* k = app.add_subcommand("capture", "Take one depth frame from the Kinect V1 (libfreenect) and write "
+                                              "depth.png (uint16 mm) and camera.yaml, for binpick plan");
+  k->add_option("--out", c.out, "Output folder")->required();
+  k->add_option("--camera", c.camera, "Camera YAML with the calibrated intrinsics and X_world_camera "
+                                      "(default: Kinect V1 intrinsics, identity pose)")
+      ->check(CLI::ExistingFile);
+  k->add_option("--device", c.device, "libfreenect device number")->check(CLI::Range(0, 7))->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    return status(o);
+    return k->parsed() ? capture(c) : status(o);
   } catch (const std::exception& e) {
     std::cerr << "binpick-driver: error: " << e.what() << "\n";
     return 2;

@@ -74,6 +74,18 @@ TEST(DriverCli, AnInterfaceThatDoesNotAnswerIsExit2NamingIt) {
   EXPECT_NE(r.out.find("binpick-driver: error: 127.0.0.1:" + std::to_string(closed)), std::string::npos) << r.out;
 }
 
+TEST(DriverCli, CaptureWithoutAKinectIsExit2AndWritesNothing) {
+  const std::string out = ::testing::TempDir() + "binpick_driver_capture";
+  const Result r = run("capture --device 7 --out " + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("binpick-driver: error: kinect 7: libfreenect gave no depth frame"), std::string::npos) << r.out;
+  FILE* f = std::fopen((out + "/depth.png").c_str(), "rb");
+  EXPECT_EQ(f, nullptr);
+  if (f) std::fclose(f);
+  EXPECT_EQ(run("capture").code, 2);                                  // --out missing
+  EXPECT_EQ(run("capture --out x --camera /no/such.yaml").code, 2);   // missing camera file
+}
+
 TEST(DriverCli, BadUsageIsExit2) {
   EXPECT_EQ(run("status").code, 2);                              // --robot missing
   EXPECT_EQ(run("status --robot ''").code, 2);                   // empty
