@@ -107,10 +107,10 @@ int capture(const CaptureOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"binpick-driver: the real cell's side of binpick (UR5 on a CB3 controller, Robotiq 2F-85 gripper), "
-               "linking the same grasp core as the simulator. This version checks the cell's interfaces (status) and "
-               "takes Kinect depth frames for binpick plan (capture); the pick loop on hardware is still to come.\nExit codes: 0 success, 2 bad usage or an interface that did not "
-               "answer properly.",
+  CLI::App app{"binpick-driver: the real cell's side of binpick (UR5 on a CB3 controller, Robotiq 2F-85 gripper, "
+               "Kinect V1), linking the same grasp core as the simulator. This version checks the cell's interfaces "
+               "(status) and takes Kinect depth frames for binpick plan (capture); the pick loop on hardware is still "
+               "to come.\nExit codes: 0 success, 2 bad usage or an interface that did not answer properly.",
                "binpick-driver"};
   app.set_version_flag("--version", std::string("binpick-driver ") + binpick::kVersion + " (commit " +
                                         binpick::kGitCommit + ")");
