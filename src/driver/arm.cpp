@@ -7,13 +7,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "binpick/driver/ur_modes.hpp"
+
 namespace binpick::driver {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr int kSafetyNormal = 1;   // rtde::safety_mode_name
-constexpr int kSafetyReduced = 2;  // reduced limits: the robot still moves
 constexpr double kDescentMargin_s = 2.0;
 
 bool finite_rigid(const Eigen::Isometry3d& X) {
@@ -126,7 +126,7 @@ rtde::DataPackage Arm::next() const { return rtde_.receive(config_.package_timeo
 rtde::RobotState Arm::state() const { return rtde::robot_state(latest()); }
 
 void Arm::check_safety(const rtde::RobotState& state, const char* during) const {
-  if (state.safety_mode == kSafetyNormal || state.safety_mode == kSafetyReduced) return;
+  if (state.safety_mode == int(SafetyMode::kNormal) || state.safety_mode == int(SafetyMode::kReduced)) return;
   throw ArmError("arm: " + std::string(during) + ": the robot is in safety mode " +
                  rtde::safety_mode_name(state.safety_mode) + " (" + rtde_.endpoint() + ")");
 }

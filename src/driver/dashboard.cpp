@@ -1,7 +1,6 @@
 #include "binpick/driver/dashboard.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cctype>
 #include <chrono>
 #include <stdexcept>
@@ -12,44 +11,6 @@ namespace binpick::driver {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-constexpr std::array<std::pair<RobotMode, const char*>, 9> kRobotModes{{
-    {RobotMode::kNoController, "NO_CONTROLLER"},
-    {RobotMode::kDisconnected, "DISCONNECTED"},
-    {RobotMode::kConfirmSafety, "CONFIRM_SAFETY"},
-    {RobotMode::kBooting, "BOOTING"},
-    {RobotMode::kPowerOff, "POWER_OFF"},
-    {RobotMode::kPowerOn, "POWER_ON"},
-    {RobotMode::kIdle, "IDLE"},
-    {RobotMode::kBackdrive, "BACKDRIVE"},
-    {RobotMode::kRunning, "RUNNING"},
-}};
-
-constexpr std::array<std::pair<SafetyMode, const char*>, 9> kSafetyModes{{
-    {SafetyMode::kNormal, "NORMAL"},
-    {SafetyMode::kReduced, "REDUCED"},
-    {SafetyMode::kProtectiveStop, "PROTECTIVE_STOP"},
-    {SafetyMode::kRecovery, "RECOVERY"},
-    {SafetyMode::kSafeguardStop, "SAFEGUARD_STOP"},
-    {SafetyMode::kSystemEmergencyStop, "SYSTEM_EMERGENCY_STOP"},
-    {SafetyMode::kRobotEmergencyStop, "ROBOT_EMERGENCY_STOP"},
-    {SafetyMode::kViolation, "VIOLATION"},
-    {SafetyMode::kFault, "FAULT"},
-}};
-
-template <typename Table, typename Mode>
-const char* name_of(const Table& table, Mode mode) {
-  for (const auto& [m, name] : table)
-    if (m == mode) return name;
-  return "?";
-}
-
-template <typename Mode, typename Table>
-std::optional<Mode> mode_named(const Table& table, std::string_view name) {
-  for (const auto& [m, n] : table)
-    if (name == n) return m;
-  return std::nullopt;
-}
 
 bool starts_with_ignoring_case(std::string_view text, std::string_view prefix) {
   if (text.size() < prefix.size()) return false;
@@ -62,12 +23,6 @@ std::string quoted(const std::string& text) { return "\"" + text + "\""; }
 
 }  // namespace
 
-const char* to_string(RobotMode mode) { return name_of(kRobotModes, mode); }
-const char* to_string(SafetyMode mode) { return name_of(kSafetyModes, mode); }
-std::optional<RobotMode> parse_robot_mode(std::string_view name) { return mode_named<RobotMode>(kRobotModes, name); }
-std::optional<SafetyMode> parse_safety_mode(std::string_view name) {
-  return mode_named<SafetyMode>(kSafetyModes, name);
-}
 
 DashboardClient DashboardClient::connect(const std::string& host, std::uint16_t port, Milliseconds timeout) {
   if (timeout.count() <= 0) throw std::invalid_argument("dashboard: the timeout must be > 0 ms");

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <utility>
 
+#include "binpick/driver/ur_modes.hpp"
+
 namespace binpick::driver::rtde {
 namespace {
 
@@ -590,31 +592,23 @@ RobotState robot_state(const DataPackage& package) {
 
 namespace {
 
-std::string name_in(const char* const* names, std::size_t count, long long first, long long value) {
-  const long long i = value - first;
-  if (i >= 0 && i < static_cast<long long>(count)) return names[i];
-  return "UNKNOWN (" + std::to_string(value) + ")";
-}
+std::string unknown(long long value) { return "UNKNOWN (" + std::to_string(value) + ")"; }
 
 }  // namespace
 
 std::string robot_mode_name(int mode) {
-  static const char* const kNames[] = {"NO_CONTROLLER", "DISCONNECTED", "CONFIRM_SAFETY", "BOOTING",
-                                       "POWER_OFF",     "POWER_ON",     "IDLE",           "BACKDRIVE",
-                                       "RUNNING",       "UPDATING_FIRMWARE"};
-  return name_in(kNames, std::size(kNames), -1, mode);
+  if (mode < int(RobotMode::kNoController) || mode > int(RobotMode::kUpdatingFirmware)) return unknown(mode);
+  return to_string(RobotMode(mode));
 }
 
 std::string safety_mode_name(int mode) {
-  static const char* const kNames[] = {"NORMAL",         "REDUCED",   "PROTECTIVE_STOP",
-                                       "RECOVERY",       "SAFEGUARD_STOP", "SYSTEM_EMERGENCY_STOP",
-                                       "ROBOT_EMERGENCY_STOP", "VIOLATION", "FAULT"};
-  return name_in(kNames, std::size(kNames), 1, mode);
+  if (mode < int(SafetyMode::kNormal) || mode > int(SafetyMode::kFault)) return unknown(mode);
+  return to_string(SafetyMode(mode));
 }
 
 std::string runtime_state_name(std::uint32_t state) {
   static const char* const kNames[] = {"STOPPING", "STOPPED", "PLAYING", "PAUSING", "PAUSED", "RESUMING"};
-  return name_in(kNames, std::size(kNames), 0, state);
+  return state < std::size(kNames) ? kNames[state] : unknown(state);
 }
 
 }  // namespace binpick::driver::rtde

@@ -211,11 +211,11 @@ TEST(Dashboard, AClosedConnectionIsAnError) {
 }
 
 TEST(Dashboard, ModeNamesRoundTrip) {
-  for (int m = 0; m <= int(RobotMode::kRunning); ++m) {
+  for (int m = int(RobotMode::kNoController); m <= int(RobotMode::kUpdatingFirmware); ++m) {
     const auto mode = RobotMode(m);
     EXPECT_EQ(parse_robot_mode(to_string(mode)), mode) << to_string(mode);
   }
-  for (int m = 0; m <= int(SafetyMode::kFault); ++m) {
+  for (int m = int(SafetyMode::kNormal); m <= int(SafetyMode::kFault); ++m) {
     const auto mode = SafetyMode(m);
     EXPECT_EQ(parse_safety_mode(to_string(mode)), mode) << to_string(mode);
   }

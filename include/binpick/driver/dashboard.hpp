@@ -26,6 +26,7 @@
 #include <utility>
 
 #include "binpick/driver/tcp.hpp"
+#include "binpick/driver/ur_modes.hpp"
 
 namespace binpick::driver {
 
@@ -41,39 +42,6 @@ class DashboardError : public ConnectionError {
   std::string command_;
   std::string reply_;
 };
-
-/// "robotmode" answers: the arm's power and brake state.
-enum class RobotMode {
-  kNoController,
-  kDisconnected,
-  kConfirmSafety,
-  kBooting,
-  kPowerOff,
-  kPowerOn,
-  kIdle,       ///< powered, brakes engaged
-  kBackdrive,
-  kRunning,    ///< powered, brakes released: programs can move the arm
-};
-
-/// "safetymode" answers.
-enum class SafetyMode {
-  kNormal,
-  kReduced,
-  kProtectiveStop,  ///< unlock_protective_stop() (allowed 5 s after it happened)
-  kRecovery,
-  kSafeguardStop,
-  kSystemEmergencyStop,
-  kRobotEmergencyStop,
-  kViolation,
-  kFault,
-};
-
-/// The controller's names ("RUNNING", "PROTECTIVE_STOP").
-const char* to_string(RobotMode mode);
-const char* to_string(SafetyMode mode);
-/// The mode a controller name stands for; nullopt for an unknown name.
-std::optional<RobotMode> parse_robot_mode(std::string_view name);
-std::optional<SafetyMode> parse_safety_mode(std::string_view name);
 
 /// "programState" answers: "STOPPED pick.urp", "PLAYING <unnamed>".
 struct ProgramState {
