@@ -79,7 +79,7 @@ class VideoRecorder {
 };
 
 std::string picture_name(const trial::RunJob& job) {
-  return "pictures/" + job.experiment->name + "__" + to_string(job.planner) + ".png";
+  return "pictures/" + job.experiment->name + "__" + job.planner.name + ".png";
 }
 
 // Runs the experiments and writes every results file together.
@@ -120,8 +120,8 @@ int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions
     if (!o.video.empty() && !video) video = std::make_unique<VideoRecorder>(o.video, cell);
   };
   ro.on_first_plan = [&](const trial::RunJob& job, const trial::DepthFrame& frame, const PlanResult& result) {
-    PlanConfig config = job.experiment->plan;
-    config.planner = job.planner;
+    if (job.planner.oracle) return;  // no stages to draw
+    const PlanConfig config = job.planner.configure(job.experiment->plan);
     const StagePictures pictures = draw_stages(config, PlanInput{frame.depth, frame.camera, frame.roi}, result);
     auto png = io::encode_png(pictures.overview);
     std::lock_guard<std::mutex> lock(mutex);
@@ -220,7 +220,7 @@ int guarded(const std::string& who, const std::function<int()>& body) {
 int run_trial(const TrialOptions& o, const std::string& command) {
   return guarded("binpick trial", [&] {
     trial::Experiment e = trial::read_experiment(trial::experiment_path(o.experiment));
-    if (!o.planner.empty()) e.planners = {*planner_from_string(o.planner)};
+    if (!o.planner.empty()) e.planners = {*trial::method_from_string(o.planner)};
     if (o.seed >= 0) e.seed = static_cast<std::uint64_t>(o.seed);
     if (o.repeats > 0) e.repeats = o.repeats;
     TrialOptions opts = o;
@@ -361,11 +361,12 @@ void add_trial_commands(CLI::App& app, const std::string& command, std::function
   t->add_option("--experiment", o->experiment,
                 "Experiment name (scenes/experiments/NAME.yaml) or an experiment YAML file")
       ->required();
-  std::string planners;
-  for (PlannerKind k : all_planners()) planners += (planners.empty() ? "" : ", ") + std::string(to_string(k));
-  t->add_option("--planner", o->planner, "Only this planner: " + planners)->check([](const std::string& v) {
-    return planner_from_string(v) ? std::string() : "unknown planner '" + v + "'";
-  });
+  t->add_option("--planner", o->planner,
+                "Only this planner (run even if the experiment does not list it): " + trial::method_names() +
+                    " (README: The methods)")
+      ->check([](const std::string& v) {
+        return trial::method_from_string(v) ? std::string() : "unknown planner '" + v + "'";
+      });
   t->add_option("--seed", o->seed, "Scene seed (default: the experiment's)")->check(CLI::NonNegativeNumber);
   t->add_option("--video", o->video, "Write an MP4 of the first run (side view, 15 frames per simulated second)");
   t->add_option("--out", o->out, "Output folder (default: results/trial_NAME)");

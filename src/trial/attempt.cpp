@@ -141,7 +141,7 @@ AttemptRecord run_attempt(Cell& cell, const AttemptPlan& attempt_plan, const Att
   AttemptRecord r;
   r.attempt = attempt_number;
   r.seed = attempt_plan.seed;
-  r.planner = to_string(attempt_plan.config.planner);
+  r.planner = attempt_plan.method.empty() ? to_string(attempt_plan.config.planner) : attempt_plan.method;
   const std::set<std::string> before = in_task_space(cell.referee->objects());
 
   bool moved = false;
@@ -180,7 +180,9 @@ AttemptRecord run_attempt(Cell& cell, const AttemptPlan& attempt_plan, const Att
   const DepthFrame frame = cell.depth->capture();
   r.render_ms = ms_since(t0);
   t0 = Clock::now();
-  const PlanResult result = plan(attempt_plan.config, PlanInput{frame.depth, frame.camera, frame.roi}, attempt_plan.seed);
+  const PlanResult result =
+      cell.planner ? cell.planner->plan(attempt_plan.config, frame, attempt_plan.seed)
+                   : plan(attempt_plan.config, PlanInput{frame.depth, frame.camera, frame.roi}, attempt_plan.seed);
   r.plan_ms = ms_since(t0);
   if (on_plan) on_plan(frame, result);
   if (!result.ok()) return finish(Outcome::kNoGrasp, result.reason);

@@ -16,6 +16,7 @@
 #include "binpick/io/config_io.hpp"
 #include "binpick/io/error.hpp"
 #include "binpick/sim/cell.hpp"
+#include "binpick/sim/oracle.hpp"
 #include "core/rng.hpp"
 #include "io/yaml_scalars.hpp"
 
@@ -85,7 +86,7 @@ nlohmann::json Experiment::to_json() const {
                {"max_middle_dimension_m", scene.max_middle_dimension_m},
                {"min_smallest_dimension_m", scene.min_smallest_dimension_m}};
   std::vector<std::string> p;
-  for (PlannerKind kind : planners) p.push_back(to_string(kind));
+  for (const Method& method : planners) p.push_back(method.name);
   j["planners"] = p;
   j["repeats"] = repeats;
   j["seed"] = seed;
@@ -138,9 +139,9 @@ Experiment read_experiment(const std::string& path) {
     e.planners.clear();
     for (std::size_t i = 0; i < n.size(); ++i) {
       const std::string name = to_string_value(path, "planners", n[i]);
-      const auto kind = planner_from_string(name);
-      if (!kind) fail(path, "planners", n[i], "unknown planner '" + name + "' (gdi, random, centroid, min_eigen_axis, highest_point)");
-      e.planners.push_back(*kind);
+      const auto method = method_from_string(name);
+      if (!method) fail(path, "planners", n[i], "unknown planner '" + name + "' (" + method_names() + ")");
+      e.planners.push_back(*method);
     }
   }
   optional_field(root, "repeats", e.repeats, [&](const YAML::Node& n) { return to_int(path, "repeats", n); });
@@ -257,7 +258,7 @@ std::vector<RunJob> make_jobs(const std::vector<Experiment>& experiments) {
         job.repeat = r;
         job.scene_seed = scene_seed;
         // The planner's own stream: the same for a planner whatever others run.
-        job.run_seed = detail::derive_seed(scene_seed, 0x100 + static_cast<std::uint64_t>(job.planner));
+        job.run_seed = detail::derive_seed(scene_seed, job.planner.stream());
         jobs.push_back(job);
       }
     }
@@ -294,9 +295,14 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
         std::unique_ptr<sim::TrialCell> cell = sim::generate_scene(e.scene, catalog, job.scene_seed, cell_config);
         if (options.on_cell) options.on_cell(job, *cell);
         trial::Cell c = cell->cell();
+        std::unique_ptr<sim::OraclePlanner> oracle;
+        if (job.planner.oracle) {
+          oracle = std::make_unique<sim::OraclePlanner>(*cell);
+          c.planner = oracle.get();
+        }
         RunConfig rc;
-        rc.plan = e.plan;
-        rc.plan.planner = job.planner;
+        rc.plan = job.planner.configure(e.plan);
+        rc.method = job.planner.name;
         rc.k = e.k;
         rc.attempt = e.attempt;
         rc.limits = e.limits;
@@ -305,7 +311,7 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
         auto on_attempt = [&](const AttemptRecord& a) {
           if (!options.progress) return;
           if (a.attempt > expected) options.progress->add_total(1);  // more attempts than expected
-          options.progress->advance(1, e.name + " " + to_string(job.planner) + " #" + std::to_string(job.repeat + 1) +
+          options.progress->advance(1, e.name + " " + job.planner.name + " #" + std::to_string(job.repeat + 1) +
                                            ": " + to_string(a.outcome));
         };
         std::function<void(const DepthFrame&, const PlanResult&)> first;
@@ -320,7 +326,7 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
         run.objects = e.scene.objects;
       }
       run.experiment = e.name;
-      run.planner = to_string(job.planner);
+      run.planner = job.planner.name;
       run.repeat = job.repeat;
       run.scene_seed = job.scene_seed;
       run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -1,10 +1,13 @@
 #include "binpick/trial/report.hpp"
 
+#include "binpick/trial/method.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <locale>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -258,8 +261,13 @@ struct PlannerRuns {
 MeanCi alpha_of(const PlannerRuns& r) { return r.ci([](const RunMetrics& m) { return m.alpha; }); }
 MeanCi beta_of(const PlannerRuns& r) { return r.ci([](const RunMetrics& m) { return m.beta; }); }
 
-const std::vector<std::string> kTable12Order = {"gdi", "random", "centroid", "min_eigen_axis", "highest_point"};
-const std::vector<std::string> kTable3Order = {"random", "centroid", "min_eigen_axis", "highest_point", "gdi"};
+const std::vector<std::string> kTable12Order = {"gdi",    "gdi_max",        "gdi_share",    "oracle",
+                                                "random", "centroid",       "min_eigen_axis", "highest_point"};
+const std::vector<std::string> kBaselines = {"random", "centroid", "min_eigen_axis", "highest_point"};
+const std::vector<std::string> kTable3Order = {"random", "centroid", "min_eigen_axis", "highest_point",
+                                               "gdi",    "gdi_max",  "gdi_share",      "oracle"};
+
+bool is_gdi(const std::string& planner) { return planner.rfind("gdi", 0) == 0; }
 
 /// Table I or II: the paper's row and binpick's rows for each experiment, then
 /// the averages.
@@ -331,7 +339,7 @@ std::string paper_table3(const std::string& planner) {
   if (planner == "centroid" || planner == "min_eigen_axis" || planner == "highest_point") {
     return "92% no clutter, 40% clutter (heuristic strategies)";
   }
-  if (planner == "gdi") return "95.5% no clutter, 88.18% clutter (proposed)";
+  if (is_gdi(planner)) return "95.5% no clutter, 88.18% clutter (proposed)";
   return "";
 }
 
@@ -341,7 +349,7 @@ std::string table3(const std::vector<ExperimentSummaryInput>& experiments) {
   };
   std::map<std::string, Row> rows;
   std::vector<std::string> seen;
-  PlannerRuns gdi_fallback_clutter, gdi_fallback_separated;
+  std::map<std::string, Row> fallback;  // Table I/II runs of the GDI forms and the oracle
   for (const auto& e : experiments) {
     const bool clutter = e.arrangement == "clutter";
     const bool separated = e.arrangement == "separated";
@@ -352,41 +360,47 @@ std::string table3(const std::vector<ExperimentSummaryInput>& experiments) {
         if (clutter) row.clutter.add(run);
         if (separated) row.separated.add(run);
         row.both.add(run);
-      } else if ((e.table == "I" || e.table == "II") && run.planner == "gdi") {
-        if (clutter) gdi_fallback_clutter.add(run);
-        if (separated) gdi_fallback_separated.add(run);
+      } else if ((e.table == "I" || e.table == "II") && (is_gdi(run.planner) || run.planner == "oracle")) {
+        add_unique(seen, run.planner);
+        if (clutter) fallback[run.planner].clutter.add(run);
+        if (separated) fallback[run.planner].separated.add(run);
       }
     }
   }
-  // GDI without Table III runs of an arrangement takes its Table I/II runs.
-  Row& gdi = rows["gdi"];
+  // A GDI form (or the oracle) without Table III runs of an arrangement takes
+  // its Table I/II runs.
   const auto total = [](const PlannerRuns& r) { return r.metrics.size() + static_cast<std::size_t>(r.errors); };
-  const bool clutter_fallback = total(gdi.clutter) == 0 && total(gdi_fallback_clutter) > 0;
-  const bool separated_fallback = total(gdi.separated) == 0 && total(gdi_fallback_separated) > 0;
   const auto merge = [](PlannerRuns& into, const PlannerRuns& from) {
     into.metrics.insert(into.metrics.end(), from.metrics.begin(), from.metrics.end());
     into.objects.insert(into.objects.end(), from.objects.begin(), from.objects.end());
     into.errors += from.errors;
   };
-  if (clutter_fallback) {
-    gdi.clutter = gdi_fallback_clutter;
-    merge(gdi.both, gdi_fallback_clutter);
-  }
-  if (separated_fallback) {
-    gdi.separated = gdi_fallback_separated;
-    merge(gdi.both, gdi_fallback_separated);
+  std::set<std::string> clutter_fallback, separated_fallback;
+  for (const auto& [planner, f] : fallback) {
+    Row& row = rows[planner];
+    if (total(row.clutter) == 0 && total(f.clutter) > 0) {
+      row.clutter = f.clutter;
+      merge(row.both, f.clutter);
+      clutter_fallback.insert(planner);
+    }
+    if (total(row.separated) == 0 && total(f.separated) > 0) {
+      row.separated = f.separated;
+      merge(row.both, f.separated);
+      separated_fallback.insert(planner);
+    }
   }
 
-  std::vector<std::string> planners = kTable3Order;
-  for (const auto& p : seen) add_unique(planners, p);
+  std::vector<std::string> planners = kBaselines;
+  for (const auto& p : ordered_planners(seen, kTable3Order)) add_unique(planners, p);
+  if (std::none_of(planners.begin(), planners.end(), is_gdi)) add_unique(planners, "gdi");
   MdTable t({"Planner", "alpha clutter (%)", "alpha separated (%)", "GSR (%)", "DR (%)", "runs", "Paper (Table III)"},
             {false, true, true, true, true, true, false});
   for (const auto& planner : planners) {
     const Row& r = rows[planner];
     std::string ac = ci_text(alpha_of(r.clutter), 2, 100.0);
     std::string as = ci_text(alpha_of(r.separated), 2, 100.0);
-    if (planner == "gdi" && clutter_fallback) ac += " †";
-    if (planner == "gdi" && separated_fallback) as += " †";
+    if (clutter_fallback.count(planner)) ac += " †";
+    if (separated_fallback.count(planner)) as += " †";
     std::string runs = std::to_string(r.both.metrics.size());
     if (r.both.errors > 0) runs += " (+" + std::to_string(r.both.errors) + " error)";
     t.add({planner, ac, as, ci_text(r.both.ci([](const RunMetrics& m) { return m.gsr; }), 2, 100.0),
@@ -396,9 +410,9 @@ std::string table3(const std::vector<ExperimentSummaryInput>& experiments) {
   std::string s = t.str();
   s += "\nalpha = OP/NoT per run of the Table III experiments of each arrangement, GSR = successes/attempts and "
        "DR = objects picked/spawned over both arrangements: mean ± 95% CI over runs, runs that ended in a "
-       "simulation error left out. The paper compares alpha only. GDI's row uses its Table III runs, the same "
-       "scenes as the other planners; an arrangement with no Table III GDI runs falls back to GDI's Table I/II "
-       "runs of that arrangement, marked †. The paper's heuristic figure covers the three heuristics together; "
+       "simulation error left out. The paper compares alpha only. A GDI row (and the oracle's) uses its Table III "
+       "runs, the same scenes as the other planners; an arrangement with no Table III runs of it falls back to "
+       "its Table I/II runs of that arrangement, marked †. The paper's heuristic figure covers the three heuristics together; "
        "the learning strategy is not implemented in binpick.\n";
   return s;
 }
@@ -523,6 +537,24 @@ std::string runs_csv(const ReportProvenance& provenance, const std::vector<RunRe
   return s;
 }
 
+namespace {
+
+/// What each method named in the tables is.
+std::string method_legend(const std::vector<ExperimentSummaryInput>& experiments) {
+  std::vector<std::string> seen;
+  for (const auto& e : experiments)
+    for (const auto& run : e.runs) add_unique(seen, run.planner);
+  if (seen.empty()) return "";
+  std::string s = "\n## The methods\n\n";
+  for (const auto& name : ordered_planners(seen, kTable3Order)) {
+    const auto m = method_from_string(name);
+    s += "- `" + name + "`: " + (m ? m->description : std::string("(not a built-in method)")) + "\n";
+  }
+  return s;
+}
+
+}  // namespace
+
 std::string tables_markdown(const ReportProvenance& provenance, const std::vector<ExperimentSummaryInput>& experiments) {
   std::string s = "# binpick results: the tables of Pharswan et al.\n\n";
   s += "_binpick " + one_line(provenance.version) + ", commit " + one_line(provenance.git_commit) + "_  \n";
@@ -536,6 +568,7 @@ std::string tables_markdown(const ReportProvenance& provenance, const std::vecto
   s += table3(experiments);
   s += "\n## Failure reasons\n\n";
   s += failure_table(experiments);
+  s += method_legend(experiments);
   return s;
 }
 

@@ -35,7 +35,7 @@ RunRecord run_clear(Cell& cell, const RunConfig& config, const std::function<voi
   config.validate();
   const auto t0 = std::chrono::steady_clock::now();
   RunRecord run;
-  run.planner = to_string(config.plan.planner);
+  run.planner = config.method.empty() ? to_string(config.plan.planner) : config.method;
   run.limits = config.limits;
   for (const auto& v : cell.referee->objects()) {
     if (v.in_task_space) {
@@ -60,6 +60,7 @@ RunRecord run_clear(Cell& cell, const RunConfig& config, const std::function<voi
     AttemptPlan ap;
     ap.seed = attempt_seed(config.seed, n);
     ap.config = config.plan;
+    ap.method = config.method;
     ap.config.kmeans.clusters = config.k.choose(ap.seed, present);
     AttemptRecord a = run_attempt(cell, ap, config.attempt, n, n == 1 ? on_first_plan : nullptr);
     present = a.remaining;

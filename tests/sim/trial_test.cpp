@@ -185,7 +185,7 @@ TEST(TrialRun, ThreeSeparatedObjectsAreClearedWithoutSleepToo) {
 TEST(TrialRun, TheSameSeedGivesTheSameAttemptLogAlsoOnThreads) {
   trial::Experiment e = separated_three();
   e.scene.objects = 2;
-  e.planners = {PlannerKind::kGdi, PlannerKind::kCentroid};
+  e.planners = {trial::method_for(PlannerKind::kGdi), trial::method_for(PlannerKind::kCentroid)};
   const auto jobs = trial::make_jobs({e});
   ASSERT_EQ(jobs.size(), 2u);
   trial::RunnerOptions one, two;
@@ -208,15 +208,15 @@ TEST(TrialRun, APlannersRunsDoNotDependOnPicturesOrOtherPlanners) {
   e.scene.arrangement = sim::Arrangement::kClutter;
   e.scene.objects = 4;
   e.sleep.enabled = false;  // the pile's contacts stay in the solver: the warm start matters
-  e.planners = {PlannerKind::kGdi};
+  e.planners = {trial::method_for(PlannerKind::kGdi)};
   trial::RunnerOptions alone;
   alone.threads = 1;
   const std::string a = trial::attempts_fingerprint(trial::run_jobs(trial::make_jobs({e}), catalog(), alone));
-  e.planners = {PlannerKind::kCentroid, PlannerKind::kGdi};
+  e.planners = {trial::method_for(PlannerKind::kCentroid), trial::method_for(PlannerKind::kGdi)};
   trial::RunnerOptions pictures = alone;
   int drawn = 0;
   pictures.on_cell = [&](const trial::RunJob& job, sim::TrialCell& cell) {
-    if (job.planner != PlannerKind::kGdi) return;
+    if (job.planner.name != "gdi") return;
     cell.render_rgb("overview");  // as the scene picture does
     ++drawn;
   };

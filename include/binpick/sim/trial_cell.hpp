@@ -53,6 +53,8 @@ class TrialCell final : public trial::DepthSource,
 
   mjModel* model() { return model_.get(); }
   mjData* data() { return data_.get(); }
+  const mjModel* model() const { return model_.get(); }
+  const mjData* data() const { return data_.get(); }
   const SceneSpec& spec() const { return spec_; }
   SimArm& sim_arm() { return *arm_; }
   /// The interfaces, for run_attempt / run_clear.
@@ -60,6 +62,13 @@ class TrialCell final : public trial::DepthSource,
   const trial::Workspace& workspace() const { return workspace_; }
   /// The object bodies, in spec order.
   const std::vector<int>& object_bodies() const { return object_bodies_; }
+  /// The object a geom belongs to (an index into object_bodies()), -1 for none.
+  int geom_object(int geom) const { return geom_object_.at(static_cast<std::size_t>(geom)); }
+  /// Whether a geom belongs to the arm or the gripper.
+  bool robot_geom(int geom) const {
+    const Part p = geom_part_.at(static_cast<std::size_t>(geom));
+    return p != Part::kEnvironment && p != Part::kObject;
+  }
   /// Speed of the fastest object point [m/s] (COM speed + spin x radius).
   double max_object_speed() const;
   /// Steps until every object is at rest for 0.1 s (max_object_speed below

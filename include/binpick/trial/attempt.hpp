@@ -72,6 +72,7 @@ struct Cell {
   Arm* arm = nullptr;
   Gripper* gripper = nullptr;
   Referee* referee = nullptr;
+  GraspPlanner* planner = nullptr;  ///< nullptr: binpick::plan() on the depth frame
   Workspace workspace;
 };
 
@@ -101,6 +102,7 @@ bool footprint_clear(const GraspMotion& motion, const AttemptConfig& config, con
 struct AttemptPlan {
   PlanConfig config;
   std::uint64_t seed = 0;
+  std::string method;  ///< the name logged as the planner; empty: to_string(config.planner)
 };
 
 /// Runs one attempt. `on_plan` (optional) sees the frame and the plan result,

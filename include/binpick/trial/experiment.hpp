@@ -8,7 +8,8 @@
 //   environment: bin                     # bin | table
 //   arrangement: clutter                 # clutter | separated
 //   objects: 11                          # [1, 60]
-//   planners: [gdi]                      # any of gdi random centroid min_eigen_axis highest_point
+//   planners: [gdi]                      # methods (trial/method.hpp): random centroid min_eigen_axis
+//                                        # highest_point gdi gdi_max gdi_share oracle
 //   repeats: 5                           # [1, 1000]; each repeat is a new scene, the same for every planner
 //   seed: 101                            # scene r uses derive(seed, r)
 //   paper: {not: 11, op: 10, mt: 12, alpha: 90.90, beta: 91.67}   # optional: the paper's row
@@ -31,6 +32,7 @@
 #include "binpick/core/planner.hpp"
 #include "binpick/objects/catalog.hpp"
 #include "binpick/sim/trial_cell.hpp"
+#include "binpick/trial/method.hpp"
 #include "binpick/trial/progress.hpp"
 #include "binpick/trial/report.hpp"
 #include "binpick/trial/run.hpp"
@@ -43,7 +45,7 @@ struct Experiment {
   std::string table = "extra";
   std::string label;
   sim::SceneGenConfig scene;
-  std::vector<PlannerKind> planners{PlannerKind::kGdi};
+  std::vector<Method> planners{method_for(PlannerKind::kGdi)};
   int repeats = 1;
   std::uint64_t seed = 0;
   std::optional<PaperRow> paper;
@@ -68,10 +70,10 @@ std::string experiment_path(const std::string& name_or_path);
 /// attempts.
 Experiment quick(Experiment e, int objects = 3);
 
-/// One run to do: an experiment, a planner, a repeat.
+/// One run to do: an experiment, a method, a repeat.
 struct RunJob {
   std::shared_ptr<const Experiment> experiment;  ///< shared by the experiment's jobs
-  PlannerKind planner = PlannerKind::kGdi;
+  Method planner = method_for(PlannerKind::kGdi);
   int repeat = 0;
   std::uint64_t scene_seed = 0;  ///< the same for every planner of a repeat
   std::uint64_t run_seed = 0;

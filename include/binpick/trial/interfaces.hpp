@@ -3,6 +3,7 @@
 // same attempt runs on both.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 
 #include "binpick/core/camera.hpp"
 #include "binpick/core/depth_image.hpp"
+#include "binpick/core/planner.hpp"
 #include "binpick/core/roi.hpp"
 
 namespace binpick::trial {
@@ -27,6 +29,17 @@ class DepthSource {
   /// A fresh frame of the task-space (the arm out of view). Throws
   /// std::runtime_error when the sensor fails.
   virtual DepthFrame capture() = 0;
+};
+
+/// What chooses the grasps of an attempt. The attempt plans with
+/// binpick::plan() on the depth frame unless the cell has another planner:
+/// the simulation's oracle (sim/oracle.hpp), which reads the true scene.
+class GraspPlanner {
+ public:
+  virtual ~GraspPlanner() = default;
+  /// Ranked grasps for the scene seen in `frame`, as binpick::plan() returns
+  /// them (best first, at most config.top_n).
+  virtual PlanResult plan(const PlanConfig& config, const DepthFrame& frame, std::uint64_t seed) = 0;
 };
 
 /// How a motion ended.

@@ -30,6 +30,7 @@ struct RunConfig {
   AttemptConfig attempt;
   RunLimits limits;
   std::uint64_t seed = 0;  ///< attempt n plans with derive(seed, n)
+  std::string method;      ///< the name logged as the planner; empty: to_string(plan.planner)
   void validate() const;
 };
 

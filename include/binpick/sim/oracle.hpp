@@ -1,0 +1,64 @@
+// The oracle: the ceiling of the simulated cell. It plans from the true
+// scene, not from the depth image: the objects' poses and collision geometry,
+// the bin's walls. For each object in the task-space, highest first, it
+// takes a top-down grasp across the object's narrowest horizontal extent
+// that the stroke holds (trying wider extents when the fingers would land on
+// something), centred on that extent along the closing direction and on the
+// centre of mass across it, as deep as the fingers reach. A grasp whose
+// fingers' or palm's swept footprint meets any geometry (neighbours, the
+// walls, the target above the fingertips outside its extent) is not offered.
+// It is the best a depth-based planner could do in this cell: what it fails
+// at, the cell fails at. Simulation only: ground truth never enters core/.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "binpick/sim/trial_cell.hpp"
+#include "binpick/trial/interfaces.hpp"
+
+namespace binpick::sim {
+
+/// The gripper as the oracle sees it (models/gripper/gripper_body.xml, open),
+/// in metres in the TCP frame: x along the closing direction, z the approach.
+struct OracleConfig {
+  double stroke_m = 0.085;             ///< the pads' inner faces at +-stroke/2 when open, (0, 0.3]
+  double side_margin_m = 0.005;        ///< the object's extent must leave this much a side, [0, 0.05]
+  double finger_outer_m = 0.0605;      ///< a finger's outer face from the centre, open, > stroke/2
+  double finger_half_width_m = 0.011;  ///< a finger's half extent across the closing direction, (0, 0.1]
+  double tip_below_tcp_m = 0.006;      ///< fingertips below the TCP, [0, 0.1]
+  double palm_above_tip_m = 0.072;     ///< the palm's underside above the fingertips, (0, 0.5]
+  double palm_half_x_m = 0.05;         ///< the palm (and the coupling above it), (0, 0.3]
+  double palm_half_y_m = 0.038;        ///< (0, 0.3]
+  double clearance_m = 0.003;          ///< footprints are grown by this, [0, 0.05]
+  double floor_clearance_m = 0.008;    ///< the TCP at least this above the floor (the attempt's rule), [0, 0.1]
+  double min_finger_depth_m = 0.015;   ///< the TCP at least this below the object's top (the attempt's rule), [0, 0.1]
+  int angles = 36;                     ///< closing directions tried over half a turn, [4, 360]
+  void validate() const;
+};
+
+class OraclePlanner final : public trial::GraspPlanner {
+ public:
+  /// Reads the cell's geometry once; `cell` must outlive the planner.
+  explicit OraclePlanner(const TrialCell& cell, const OracleConfig& config = {});
+  /// The grasps, highest object first (at most config.top_n, one per
+  /// object); the finger depth is at most config.gripper.max_finger_depth_m.
+  /// kNothingAboveBackground when no object is in the task-space,
+  /// kEverythingFiltered when no object has a free grasp. `frame` is used
+  /// only to place the grasps in the image. Deterministic; `seed` unused.
+  PlanResult plan(const PlanConfig& config, const trial::DepthFrame& frame, std::uint64_t seed) override;
+
+ private:
+  struct Shape {
+    int geom = -1;
+    int object = -1;                          ///< index into the cell's objects; -1: the environment
+    std::vector<Eigen::Vector3d> local;       ///< points whose convex hull is the geom, geom frame
+  };
+  const TrialCell& cell_;
+  OracleConfig config_;
+  std::vector<Shape> shapes_;
+};
+
+}  // namespace binpick::sim

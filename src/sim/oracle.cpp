@@ -1,0 +1,337 @@
+#include "binpick/sim/oracle.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numeric>
+
+#include "core/validate.hpp"
+
+namespace binpick::sim {
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+
+// Points on a circle of radius r at height z (local frame), n of them.
+void ring(std::vector<Eigen::Vector3d>& out, double r, double z, int n = 24) {
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * M_PI * i / n;
+    out.emplace_back(r * std::cos(a), r * std::sin(a), z);
+  }
+}
+
+// Points whose convex hull is the geom (exactly for meshes, which MuJoCo
+// 2.2.2 collides as their convex hulls, and boxes; inscribed polygons of 24
+// sides for round shapes). Empty for planes and height fields.
+std::vector<Eigen::Vector3d> geom_points(const mjModel* m, int g) {
+  std::vector<Eigen::Vector3d> p;
+  const mjtNum* s = m->geom_size + 3 * g;
+  switch (m->geom_type[g]) {
+    case mjGEOM_MESH: {
+      const int mesh = m->geom_dataid[g];
+      const int adr = m->mesh_vertadr[mesh];
+      for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
+        const float* x = m->mesh_vert + 3 * (adr + v);
+        p.emplace_back(x[0], x[1], x[2]);
+      }
+      break;
+    }
+    case mjGEOM_BOX:
+      for (int i = 0; i < 8; ++i)
+        p.emplace_back((i & 1 ? 1 : -1) * s[0], (i & 2 ? 1 : -1) * s[1], (i & 4 ? 1 : -1) * s[2]);
+      break;
+    case mjGEOM_CYLINDER:
+      ring(p, s[0], -s[1]);
+      ring(p, s[0], s[1]);
+      break;
+    case mjGEOM_CAPSULE:
+    case mjGEOM_SPHERE:
+    case mjGEOM_ELLIPSOID: {
+      // Rings of a sphere (split at the capsule's half length), scaled for
+      // an ellipsoid.
+      const bool capsule = m->geom_type[g] == mjGEOM_CAPSULE;
+      const double half = capsule ? s[1] : 0.0;
+      const Eigen::Vector3d scale = m->geom_type[g] == mjGEOM_ELLIPSOID ? Eigen::Vector3d(s[0], s[1], s[2])
+                                                                        : Eigen::Vector3d::Constant(s[0]);
+      for (int k = -3; k <= 3; ++k) {
+        const double phi = k * M_PI / 6.0;
+        const double offset = k < 0 ? -half : k > 0 ? half : 0.0;
+        std::vector<Eigen::Vector3d> r;
+        if (k == -3 || k == 3) r.emplace_back(0, 0, std::sin(phi));
+        else ring(r, std::cos(phi), std::sin(phi));
+        for (auto& x : r) p.push_back(x.cwiseProduct(scale) + Eigen::Vector3d(0, 0, offset));
+        if (capsule && k == 0) {
+          ring(p, s[0], -half);
+          ring(p, s[0], half);
+        }
+      }
+      break;
+    }
+    default:
+      break;
+  }
+  return p;
+}
+
+double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// Andrew's monotone chain: the convex hull, counter-clockwise.
+std::vector<Vec2> hull_2d(std::vector<Vec2> p) {
+  if (p.size() < 3) return p;
+  std::sort(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::vector<Vec2> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+// The part of a convex solid (the hull of `points`) at or above z0, seen
+// from above: the hull of its points above z0 and of where the segments
+// between its points cross z0 (every such segment lies inside the solid, and
+// the solid's edges are among them).
+std::vector<Vec2> footprint_above(const std::vector<Eigen::Vector3d>& points, double z0) {
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3d& a = points[i];
+    if (a.z() >= z0) out.push_back(a.head<2>());
+    for (std::size_t j = i + 1; j < points.size(); ++j) {
+      const Eigen::Vector3d& b = points[j];
+      if ((a.z() < z0) == (b.z() < z0)) continue;
+      const double t = (z0 - a.z()) / (b.z() - a.z());
+      out.push_back((a + t * (b - a)).head<2>());
+    }
+  }
+  return hull_2d(std::move(out));
+}
+
+// An oriented rectangle in the plane: centre, unit axis u (and its normal),
+// half extents.
+struct Rect {
+  Vec2 centre;
+  Vec2 u;
+  double half_u = 0.0;
+  double half_v = 0.0;
+};
+
+// Whether a convex polygon (counter-clockwise, or fewer than 3 points) and a
+// rectangle overlap: no separating axis among the rectangle's two and the
+// polygon's edge normals.
+bool overlaps(const std::vector<Vec2>& poly, const Rect& r) {
+  if (poly.empty()) return false;
+  const Vec2 v(-r.u.y(), r.u.x());
+  auto separated_on = [&](const Vec2& axis, double rect_half) {
+    const double c = axis.dot(r.centre);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Vec2& p : poly) {
+      const double d = axis.dot(p);
+      lo = std::min(lo, d);
+      hi = std::max(hi, d);
+    }
+    return hi < c - rect_half || lo > c + rect_half;
+  };
+  if (separated_on(r.u, r.half_u) || separated_on(v, r.half_v)) return false;
+  for (std::size_t i = 0; poly.size() >= 2 && i < poly.size(); ++i) {
+    const Vec2 e = poly[(i + 1) % poly.size()] - poly[i];
+    if (e.norm() < 1e-12) continue;
+    const Vec2 n = Vec2(-e.y(), e.x()).normalized();
+    const double rect_half = r.half_u * std::abs(n.dot(r.u)) + r.half_v * std::abs(n.dot(v));
+    if (separated_on(n, rect_half)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void OracleConfig::validate() const {
+  using detail::check_range;
+  check_range("oracle.stroke_m", stroke_m, 0.0, 0.3, true);
+  check_range("oracle.side_margin_m", side_margin_m, 0.0, 0.05);
+  check_range("oracle.finger_outer_m", finger_outer_m, 0.5 * stroke_m, 0.5, true);
+  check_range("oracle.finger_half_width_m", finger_half_width_m, 0.0, 0.1, true);
+  check_range("oracle.tip_below_tcp_m", tip_below_tcp_m, 0.0, 0.1);
+  check_range("oracle.palm_above_tip_m", palm_above_tip_m, 0.0, 0.5, true);
+  check_range("oracle.palm_half_x_m", palm_half_x_m, 0.0, 0.3, true);
+  check_range("oracle.palm_half_y_m", palm_half_y_m, 0.0, 0.3, true);
+  check_range("oracle.clearance_m", clearance_m, 0.0, 0.05);
+  check_range("oracle.floor_clearance_m", floor_clearance_m, 0.0, 0.1);
+  check_range("oracle.min_finger_depth_m", min_finger_depth_m, 0.0, 0.1);
+  detail::check_int_range("oracle.angles", angles, 4, 360);
+}
+
+OraclePlanner::OraclePlanner(const TrialCell& cell, const OracleConfig& config) : cell_(cell), config_(config) {
+  config_.validate();
+  const mjModel* m = cell.model();
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (cell.robot_geom(g) || (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0)) continue;
+    Shape s;
+    s.geom = g;
+    s.object = cell.geom_object(g);
+    s.local = geom_points(m, g);
+    if (!s.local.empty()) shapes_.push_back(std::move(s));
+  }
+}
+
+PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame& frame, std::uint64_t) {
+  config.validate();
+  const mjData* d = cell_.data();
+  const trial::Workspace& ws = cell_.workspace();
+  const std::vector<trial::ObjectView> views = cell_.objects();
+  const std::vector<int>& bodies = cell_.object_bodies();
+
+  // Every shape in the world, and each object's points.
+  std::vector<std::vector<Eigen::Vector3d>> world(shapes_.size());
+  std::vector<std::vector<Eigen::Vector3d>> object_points(bodies.size());
+  for (std::size_t i = 0; i < shapes_.size(); ++i) {
+    const Shape& s = shapes_[i];
+    const Eigen::Map<const Eigen::Vector3d> pos(d->geom_xpos + 3 * s.geom);
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->geom_xmat + 9 * s.geom);
+    for (const auto& p : s.local) world[i].push_back(pos + R * p);
+    if (s.object >= 0)
+      object_points[static_cast<std::size_t>(s.object)].insert(object_points[static_cast<std::size_t>(s.object)].end(),
+                                                               world[i].begin(), world[i].end());
+  }
+
+  // Objects in the task-space, highest top first.
+  struct Target {
+    int index;
+    double top;
+  };
+  std::vector<Target> targets;
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    if (!views[i].in_task_space || object_points[i].empty()) continue;
+    double top = -std::numeric_limits<double>::infinity();
+    for (const auto& p : object_points[i]) top = std::max(top, p.z());
+    targets.push_back({static_cast<int>(i), top});
+  }
+  std::stable_sort(targets.begin(), targets.end(), [](const Target& a, const Target& b) { return a.top > b.top; });
+
+  PlanResult result;
+  result.counts.sampled = static_cast<int>(targets.size());
+  if (targets.empty()) {
+    result.status = PlanStatus::kNothingAboveBackground;
+    result.reason = "oracle: no object in the task-space";
+    return result;
+  }
+  const double max_span = config_.stroke_m - 2.0 * config_.side_margin_m;
+  const double g = config_.clearance_m;
+  int too_wide = 0, blocked = 0;
+  for (const Target& t : targets) {
+    const auto& pts = object_points[static_cast<std::size_t>(t.index)];
+    const int b = bodies[static_cast<std::size_t>(t.index)];
+    const Vec2 com(d->xipos[3 * b], d->xipos[3 * b + 1]);
+    // How deep the TCP goes: as far as the fingers reach below the top,
+    // never nearer the floor than the attempt allows.
+    const double depth = std::clamp(t.top - (ws.floor_z_m + config_.floor_clearance_m), config_.min_finger_depth_m,
+                                    std::max(config_.min_finger_depth_m, config.gripper.max_finger_depth_m));
+    const double tcp_z = std::max(t.top - depth, ws.floor_z_m + config_.floor_clearance_m);
+    const double tip_z = tcp_z - config_.tip_below_tcp_m;
+    const double palm_z = tip_z + config_.palm_above_tip_m;
+
+    // The closing directions the stroke can hold, narrowest extent first.
+    struct Candidate {
+      double span, angle, mid;
+    };
+    std::vector<Candidate> candidates;
+    for (int k = 0; k < config_.angles; ++k) {
+      const double a = M_PI * k / config_.angles;
+      const Vec2 u(std::cos(a), std::sin(a));
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (const auto& p : pts) {
+        const double s = u.dot(p.head<2>());
+        lo = std::min(lo, s);
+        hi = std::max(hi, s);
+      }
+      if (hi - lo <= max_span) candidates.push_back({hi - lo, a, 0.5 * (lo + hi)});
+    }
+    if (candidates.empty()) {
+      ++too_wide;
+      continue;
+    }
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Candidate& x, const Candidate& y) { return x.span < y.span; });
+
+    // What the fingers and the palm sweep on the way down, seen from above.
+    std::vector<std::vector<Vec2>> at_tips(world.size()), at_palm(world.size());
+    for (std::size_t i = 0; i < world.size(); ++i) {
+      at_tips[i] = footprint_above(world[i], tip_z);
+      at_palm[i] = footprint_above(world[i], palm_z);
+    }
+    const Candidate* chosen = nullptr;
+    Vec2 centre;
+    for (const Candidate& c : candidates) {
+      const Vec2 u(std::cos(c.angle), std::sin(c.angle));
+      const Vec2 v(-u.y(), u.x());
+      centre = c.mid * u + v.dot(com) * v;
+      const double finger_mid = 0.25 * config_.stroke_m + 0.5 * config_.finger_outer_m;
+      const double finger_half = 0.5 * config_.finger_outer_m - 0.25 * config_.stroke_m;
+      const Rect fingers[2] = {{centre + finger_mid * u, u, finger_half + g, config_.finger_half_width_m + g},
+                               {centre - finger_mid * u, u, finger_half + g, config_.finger_half_width_m + g}};
+      const Rect palm{centre, u, config_.palm_half_x_m + g, config_.palm_half_y_m + g};
+      bool free = true;
+      for (std::size_t i = 0; free && i < world.size(); ++i)
+        free = !overlaps(at_tips[i], fingers[0]) && !overlaps(at_tips[i], fingers[1]) && !overlaps(at_palm[i], palm);
+      if (free) {
+        chosen = &c;
+        break;
+      }
+    }
+    if (!chosen) {
+      ++blocked;
+      continue;
+    }
+
+    Grasp grasp;
+    grasp.rank = static_cast<int>(result.grasps.size()) + 1;
+    grasp.score = t.top;
+    grasp.centre_world_m = Eigen::Vector3d(centre.x(), centre.y(), t.top);
+    grasp.approach_world = -Eigen::Vector3d::UnitZ();
+    grasp.closing_world = Eigen::Vector3d(std::cos(chosen->angle), std::sin(chosen->angle), 0.0);
+    grasp.X_world_grasp.linear().col(0) = grasp.closing_world;
+    grasp.X_world_grasp.linear().col(2) = grasp.approach_world;
+    grasp.X_world_grasp.linear().col(1) = grasp.approach_world.cross(grasp.closing_world);
+    grasp.X_world_grasp.translation() = grasp.centre_world_m;
+    grasp.opening_m = chosen->span;
+    grasp.finger_depth_m = depth;
+    // Where it is in the image, for logs and pictures.
+    const Eigen::Isometry3d X_CW = frame.camera.X_world_camera.inverse();
+    grasp.centre_camera_m = X_CW * grasp.centre_world_m;
+    grasp.approach_camera = X_CW.linear() * grasp.approach_world;
+    grasp.closing_camera = X_CW.linear() * grasp.closing_world;
+    if (grasp.centre_camera_m.z() > 0) {
+      const Intrinsics& K = frame.camera.intrinsics;
+      grasp.centre_px = project(K, grasp.centre_camera_m);
+      const cv::Point2d tip = project(K, grasp.centre_camera_m + 0.01 * grasp.closing_camera);
+      grasp.theta_rad = std::fmod(std::atan2(tip.y - grasp.centre_px.y, tip.x - grasp.centre_px.x) + 2.0 * M_PI, M_PI);
+      grasp.opening_px = metres_to_pixels(K, grasp.opening_m, grasp.centre_camera_m.z());
+    }
+    result.grasps.push_back(grasp);
+    if (static_cast<int>(result.grasps.size()) >= config.top_n) break;
+  }
+  result.counts.candidates = static_cast<int>(targets.size());
+  result.counts.rejected_candidates = too_wide + blocked;
+  if (result.grasps.empty()) {
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "oracle: no free grasp on any of the %zu objects (%d wider than the stroke allows, %d blocked)",
+                  targets.size(), too_wide, blocked);
+    result.status = PlanStatus::kEverythingFiltered;
+    result.reason = why;
+    return result;
+  }
+  result.status = PlanStatus::kOk;
+  result.reason = "oracle: " + std::to_string(result.grasps.size()) + " grasp(s), highest object first";
+  return result;
+}
+
+}  // namespace binpick::sim

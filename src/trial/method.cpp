@@ -1,0 +1,63 @@
+#include "binpick/trial/method.hpp"
+
+namespace binpick::trial {
+
+PlanConfig Method::configure(PlanConfig plan) const {
+  plan.planner = planner;
+  if (gdi_score) plan.gdi.score = *gdi_score;
+  return plan;
+}
+
+std::uint64_t Method::stream() const {
+  // 0x100 + the core planner, as before methods had names; the oracle its own.
+  return oracle ? 0x140 : 0x100 + static_cast<std::uint64_t>(planner);
+}
+
+Method method_for(PlannerKind kind) {
+  Method m;
+  m.name = to_string(kind);
+  m.planner = kind;
+  switch (kind) {
+    case PlannerKind::kRandom: m.description = "a random pixel of the object region, random angle"; break;
+    case PlannerKind::kCentroid: m.description = "the object region's centroid, random angle"; break;
+    case PlannerKind::kMinEigenAxis: m.description = "the centroid, closing along the region's minor axis"; break;
+    case PlannerKind::kHighestPoint: m.description = "the highest point, closing along its patch's minor axis"; break;
+    case PlannerKind::kGdi: m.description = "GDI as the plan configuration reads equation 2"; break;
+  }
+  return m;
+}
+
+std::vector<Method> all_methods() {
+  std::vector<Method> out;
+  for (PlannerKind kind : all_planners()) out.push_back(method_for(kind));  // GDI last
+  Method max = method_for(PlannerKind::kGdi);
+  max.name = "gdi_max";
+  max.gdi_score = GdiScore::kMaxDeviation;
+  max.description = "GDI, eq. 2 as printed (max deviation)";
+  out.push_back(max);
+  Method share = method_for(PlannerKind::kGdi);
+  share.name = "gdi_share";
+  share.gdi_score = GdiScore::kFreeFraction;
+  share.description = "GDI, as the text describes (share of positive deviations)";
+  out.push_back(share);
+  Method oracle;
+  oracle.name = "oracle";
+  oracle.oracle = true;
+  oracle.description = "oracle: the true scene's best top-down grasp (the cell's ceiling)";
+  out.push_back(oracle);
+  return out;
+}
+
+std::optional<Method> method_from_string(const std::string& name) {
+  for (const Method& m : all_methods())
+    if (m.name == name) return m;
+  return std::nullopt;
+}
+
+std::string method_names() {
+  std::string s;
+  for (const Method& m : all_methods()) s += (s.empty() ? "" : ", ") + m.name;
+  return s;
+}
+
+}  // namespace binpick::trial

@@ -1,0 +1,117 @@
+// The oracle: grasps from the true scene, run in the simulated cell.
+#include <gtest/gtest.h>
+
+#include "binpick/objects/catalog.hpp"
+#include "binpick/sim/cell.hpp"
+#include "binpick/sim/oracle.hpp"
+#include "binpick/trial/attempt.hpp"
+
+namespace binpick {
+namespace {
+
+const objects::Catalog& catalog() {
+  static const objects::Catalog c = objects::read_catalog(objects::builtin_catalog_path(sim::data_dir()));
+  return c;
+}
+
+std::unique_ptr<sim::TrialCell> alone(const std::string& object, const std::string& environment,
+                                      std::uint64_t seed) {
+  sim::SceneGenConfig c;
+  c.environment = environment;
+  c.arrangement = sim::Arrangement::kSeparated;
+  c.objects = 1;
+  c.pool = {object};
+  return sim::generate_scene(c, catalog(), seed, {});
+}
+
+PlanConfig paper_plan() {
+  PlanConfig p;
+  p.gripper.max_finger_depth_m = 0.04;
+  return p;
+}
+
+// A box, a cylinder and a sphere, alone on the table and in the bin: the
+// oracle picks each of them.
+TEST(Oracle, PicksABoxACylinderAndASphereAlone) {
+  for (const std::string object : {"soap_bar", "water_bottle", "baseball"}) {
+    for (const std::string environment : {"table", "bin"}) {
+      for (std::uint64_t seed : {1, 2}) {
+        auto cell = alone(object, environment, seed);
+        sim::OraclePlanner oracle(*cell);
+        trial::Cell c = cell->cell();
+        c.planner = &oracle;
+        trial::AttemptPlan plan{paper_plan(), 1, "oracle"};
+        const trial::AttemptRecord r = trial::run_attempt(c, plan, {}, 1);
+        EXPECT_EQ(r.outcome, trial::Outcome::kSuccess)
+            << object << " " << environment << " seed " << seed << ": " << trial::to_string(r.outcome) << " "
+            << r.reason;
+        EXPECT_EQ(r.planner, "oracle");
+        EXPECT_EQ(r.target.rfind(object, 0), 0u) << r.target;
+      }
+    }
+  }
+}
+
+TEST(Oracle, ClosesAcrossTheNarrowestExtentAtTheTop) {
+  auto cell = alone("soap_bar", "table", 3);  // 95 x 60 x 33 mm, lying flat
+  sim::OraclePlanner oracle(*cell);
+  const PlanResult r = oracle.plan(paper_plan(), cell->capture(), 0);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  ASSERT_EQ(r.grasps.size(), 1u);
+  const Grasp& g = r.grasps[0];
+  EXPECT_NEAR(g.opening_m, 0.060, 0.003);
+  EXPECT_NEAR(g.centre_world_m.z(), 0.033, 0.003);  // its top
+  EXPECT_NEAR(g.approach_world.z(), -1.0, 1e-12);
+  EXPECT_GE(g.finger_depth_m, 0.015);
+  EXPECT_LE(g.finger_depth_m, 0.04);
+  // The soap's centre of mass lies between the fingers.
+  const int body = cell->object_bodies()[0];
+  const Eigen::Vector2d com(cell->data()->xipos[3 * body], cell->data()->xipos[3 * body + 1]);
+  EXPECT_LT((g.centre_world_m.head<2>() - com).norm(), 0.005);
+  // It is seen where it is in the image.
+  EXPECT_GT(g.centre_px.x, 0);
+  EXPECT_GT(g.centre_px.y, 0);
+}
+
+TEST(Oracle, OffersNothingWiderThanTheStroke) {
+  // A composition book lies on its 190 x 250 mm face: no closing direction fits.
+  auto cell = alone("composition_book", "table", 1);
+  sim::OraclePlanner oracle(*cell);
+  const PlanResult r = oracle.plan(paper_plan(), cell->capture(), 0);
+  EXPECT_EQ(r.status, PlanStatus::kEverythingFiltered) << r.reason;
+  EXPECT_NE(r.reason.find("wider than the stroke"), std::string::npos) << r.reason;
+}
+
+TEST(Oracle, HighestObjectFirstAndNoFingerOnANeighbour) {
+  sim::SceneGenConfig c;
+  c.environment = "bin";
+  c.arrangement = sim::Arrangement::kClutter;
+  c.objects = 8;
+  c.pool = {"soap_bar", "baseball", "deodorant_stick", "dry_erase_eraser", "flashlight", "water_bottle",
+            "spray_can", "glue_sticks"};
+  auto cell = sim::generate_scene(c, catalog(), 4, {});
+  sim::OraclePlanner oracle(*cell);
+  const PlanResult r = oracle.plan(paper_plan(), cell->capture(), 0);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  for (std::size_t i = 1; i < r.grasps.size(); ++i)
+    EXPECT_GE(r.grasps[i - 1].centre_world_m.z(), r.grasps[i].centre_world_m.z());
+  // Its first grasp goes down without touching anything before the fingers
+  // are around the object.
+  trial::Cell cc = cell->cell();
+  cc.planner = &oracle;
+  const trial::AttemptRecord a = trial::run_attempt(cc, {paper_plan(), 1, "oracle"}, {}, 1);
+  EXPECT_NE(a.outcome, trial::Outcome::kCollision) << a.reason;
+  EXPECT_NE(a.outcome, trial::Outcome::kNoGrasp) << a.reason;
+}
+
+TEST(Oracle, ConfigIsValidated) {
+  sim::OracleConfig c;
+  c.angles = 2;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c = {};
+  c.finger_outer_m = 0.01;  // inside the stroke
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace binpick
