@@ -163,6 +163,9 @@ void OracleConfig::validate() const {
   check_range("oracle.palm_above_tip_m", palm_above_tip_m, 0.0, 0.5, true);
   check_range("oracle.palm_half_x_m", palm_half_x_m, 0.0, 0.3, true);
   check_range("oracle.palm_half_y_m", palm_half_y_m, 0.0, 0.3, true);
+  check_range("oracle.coupling_above_tip_m", coupling_above_tip_m, 0.0, 0.5, true);
+  check_range("oracle.coupling_radius_m", coupling_radius_m, 0.0, 0.3, true);
+  check_range("oracle.opening_margin_m", opening_margin_m, 0.0, 0.1);
   check_range("oracle.clearance_m", clearance_m, 0.0, 0.05);
   check_range("oracle.floor_clearance_m", floor_clearance_m, 0.0, 0.1);
   check_range("oracle.min_finger_depth_m", min_finger_depth_m, 0.0, 0.1);
@@ -184,6 +187,7 @@ OraclePlanner::OraclePlanner(const TrialCell& cell, const OracleConfig& config) 
 
 PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame& frame, std::uint64_t) {
   config.validate();
+  const mjModel* m = cell_.model();
   const mjData* d = cell_.data();
   const trial::Workspace& ws = cell_.workspace();
   const std::vector<trial::ObjectView> views = cell_.objects();
@@ -226,18 +230,122 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
   const double max_span = config_.stroke_m - 2.0 * config_.side_margin_m;
   const double g = config_.clearance_m;
   int too_wide = 0, blocked = 0;
-  for (const Target& t : targets) {
-    const auto& pts = object_points[static_cast<std::size_t>(t.index)];
+  std::string blocked_text;  // the first few blocked objects and what blocks their narrowest grasp
+  // Each shape's reach in the plane, to skip the far ones.
+  std::vector<Vec2> shape_centre(world.size());
+  std::vector<double> shape_radius(world.size(), 0.0), shape_top(world.size(), -1e9);
+  for (std::size_t i = 0; i < world.size(); ++i) {
+    Vec2 c = Vec2::Zero();
+    for (const auto& p : world[i]) c += p.head<2>();
+    c /= static_cast<double>(world[i].size());
+    shape_centre[i] = c;
+    for (const auto& p : world[i]) {
+      shape_radius[i] = std::max(shape_radius[i], (p.head<2>() - c).norm());
+      shape_top[i] = std::max(shape_top[i], p.z());
+    }
+  }
+  const double reach = std::hypot(config_.finger_outer_m, config_.finger_half_width_m) +
+                       std::max(config_.coupling_radius_m, std::hypot(config_.palm_half_x_m, config_.palm_half_y_m)) + g;
+
+  // A grasp of the target across a closing direction, with what blocks it.
+  struct Try {
+    Grasp grasp;
+    std::string blocker;  // empty: free
+    bool by_cell = false;  // blocked by the bin or the table, which no finger pushes aside
+  };
+  auto try_grasp = [&](const Target& t, double angle, double span, double mid, Try& out) -> bool {
     const int b = bodies[static_cast<std::size_t>(t.index)];
     const Vec2 com(d->xipos[3 * b], d->xipos[3 * b + 1]);
-    // How deep the TCP goes: as far as the fingers reach below the top,
-    // never nearer the floor than the attempt allows.
-    const double depth = std::clamp(t.top - (ws.floor_z_m + config_.floor_clearance_m), config_.min_finger_depth_m,
-                                    std::max(config_.min_finger_depth_m, config.gripper.max_finger_depth_m));
-    const double tcp_z = std::max(t.top - depth, ws.floor_z_m + config_.floor_clearance_m);
+    const Vec2 u(std::cos(angle), std::sin(angle));
+    const Vec2 v(-u.y(), u.x());
+    const Vec2 centre = mid * u + v.dot(com) * v;
+    // The object's top between the fingers (a long object leaning on
+    // something is lower at its middle than at its end): rays straight down
+    // on a grid over the region the fingers close on.
+    double top = -std::numeric_limits<double>::infinity();
+    for (int i = -2; i <= 2; ++i) {
+      for (int j = -1; j <= 1; ++j) {
+        const Vec2 q = centre + (0.5 * span * i / 2.0) * u + (config_.finger_half_width_m * j) * v;
+        const mjtNum from[3] = {q.x(), q.y(), t.top + 0.1};
+        const mjtNum down[3] = {0, 0, -1};
+        for (std::size_t k = 0; k < shapes_.size(); ++k) {
+          if (shapes_[k].object != t.index) continue;
+          const int geom = shapes_[k].geom;
+          const mjtNum hit = m->geom_type[geom] == mjGEOM_MESH
+                                 ? mj_rayMesh(m, d, geom, from, down)
+                                 : mju_rayGeom(d->geom_xpos + 3 * geom, d->geom_xmat + 9 * geom, m->geom_size + 3 * geom,
+                                               from, down, m->geom_type[geom]);
+          if (hit >= 0) top = std::max(top, from[2] - hit);
+        }
+      }
+    }
+    if (!std::isfinite(top)) return false;  // nothing of it between the fingers
+    // How deep the TCP goes: the pads (centred about tip_below_tcp_m above
+    // the TCP) at the height of the centre of mass, so that they close on
+    // the object's middle rather than under a round object's equator; within
+    // the fingers' reach below the top and never nearer the floor than the
+    // attempt allows.
+    const double deepest = std::max(config_.min_finger_depth_m, config.gripper.max_finger_depth_m);
+    const double tcp_z = std::max(std::clamp(d->xipos[3 * b + 2] + config_.tip_below_tcp_m, top - deepest,
+                                             top - config_.min_finger_depth_m),
+                                  ws.floor_z_m + config_.floor_clearance_m);
     const double tip_z = tcp_z - config_.tip_below_tcp_m;
-    const double palm_z = tip_z + config_.palm_above_tip_m;
 
+    // What the fingers (as they will be opened: their inner faces at half
+    // the opening, each as thick as when fully open), the palm and the
+    // coupling sweep on the way down, against every shape above them.
+    const double inner =
+        0.5 * (config_.open_fully ? config_.stroke_m : std::min(config_.stroke_m, span + config_.opening_margin_m));
+    const double thickness = config_.finger_outer_m - 0.5 * config_.stroke_m;
+    const double finger_mid = inner + 0.5 * thickness;
+    const Rect fingers[2] = {{centre + finger_mid * u, u, 0.5 * thickness + g, config_.finger_half_width_m + g},
+                             {centre - finger_mid * u, u, 0.5 * thickness + g, config_.finger_half_width_m + g}};
+    const Rect palm{centre, u, config_.palm_half_x_m + g, config_.palm_half_y_m + g};
+    const Rect coupling{centre, u, config_.coupling_radius_m + g, config_.coupling_radius_m + g};
+    out.blocker.clear();
+    out.by_cell = false;
+    for (std::size_t i = 0; out.blocker.empty() && i < world.size(); ++i) {
+      if (shape_top[i] < tip_z || (shape_centre[i] - centre).norm() > shape_radius[i] + reach) continue;
+      const auto tips = footprint_above(world[i], tip_z);
+      const bool finger = overlaps(tips, fingers[0]) || overlaps(tips, fingers[1]);
+      if (finger || overlaps(footprint_above(world[i], tip_z + config_.palm_above_tip_m), palm) ||
+          overlaps(footprint_above(world[i], tip_z + config_.coupling_above_tip_m), coupling)) {
+        const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[shapes_[i].geom]);
+        out.blocker = std::string(finger ? "a finger" : "the palm or the coupling") + " on " + (body ? body : "the cell");
+        out.by_cell = shapes_[i].object < 0;
+      }
+    }
+
+    Grasp& grasp = out.grasp;
+    grasp = Grasp{};
+    grasp.score = t.top;
+    grasp.centre_world_m = Eigen::Vector3d(centre.x(), centre.y(), top);
+    grasp.approach_world = -Eigen::Vector3d::UnitZ();
+    grasp.closing_world = Eigen::Vector3d(u.x(), u.y(), 0.0);
+    grasp.X_world_grasp.linear().col(0) = grasp.closing_world;
+    grasp.X_world_grasp.linear().col(2) = grasp.approach_world;
+    grasp.X_world_grasp.linear().col(1) = grasp.approach_world.cross(grasp.closing_world);
+    grasp.X_world_grasp.translation() = grasp.centre_world_m;
+    grasp.opening_m = span;
+    grasp.finger_depth_m = top - tcp_z;
+    // Where it is in the image, for logs and pictures.
+    const Eigen::Isometry3d X_CW = frame.camera.X_world_camera.inverse();
+    grasp.centre_camera_m = X_CW * grasp.centre_world_m;
+    grasp.approach_camera = X_CW.linear() * grasp.approach_world;
+    grasp.closing_camera = X_CW.linear() * grasp.closing_world;
+    if (grasp.centre_camera_m.z() > 0) {
+      const Intrinsics& K = frame.camera.intrinsics;
+      grasp.centre_px = project(K, grasp.centre_camera_m);
+      const cv::Point2d tip = project(K, grasp.centre_camera_m + 0.01 * grasp.closing_camera);
+      grasp.theta_rad = std::fmod(std::atan2(tip.y - grasp.centre_px.y, tip.x - grasp.centre_px.x) + 2.0 * M_PI, M_PI);
+      grasp.opening_px = metres_to_pixels(K, grasp.opening_m, grasp.centre_camera_m.z());
+    }
+    return true;
+  };
+
+  std::vector<Grasp> fallback;  // the narrowest grasp of each blocked object
+  for (const Target& t : targets) {
+    const auto& pts = object_points[static_cast<std::size_t>(t.index)];
     // The closing directions the stroke can hold, narrowest extent first.
     struct Candidate {
       double span, angle, mid;
@@ -260,64 +368,41 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
     }
     std::stable_sort(candidates.begin(), candidates.end(),
                      [](const Candidate& x, const Candidate& y) { return x.span < y.span; });
-
-    // What the fingers and the palm sweep on the way down, seen from above.
-    std::vector<std::vector<Vec2>> at_tips(world.size()), at_palm(world.size());
-    for (std::size_t i = 0; i < world.size(); ++i) {
-      at_tips[i] = footprint_above(world[i], tip_z);
-      at_palm[i] = footprint_above(world[i], palm_z);
-    }
-    const Candidate* chosen = nullptr;
-    Vec2 centre;
+    bool found = false;
+    Try first, attempt;
+    bool have_first = false;
     for (const Candidate& c : candidates) {
-      const Vec2 u(std::cos(c.angle), std::sin(c.angle));
-      const Vec2 v(-u.y(), u.x());
-      centre = c.mid * u + v.dot(com) * v;
-      const double finger_mid = 0.25 * config_.stroke_m + 0.5 * config_.finger_outer_m;
-      const double finger_half = 0.5 * config_.finger_outer_m - 0.25 * config_.stroke_m;
-      const Rect fingers[2] = {{centre + finger_mid * u, u, finger_half + g, config_.finger_half_width_m + g},
-                               {centre - finger_mid * u, u, finger_half + g, config_.finger_half_width_m + g}};
-      const Rect palm{centre, u, config_.palm_half_x_m + g, config_.palm_half_y_m + g};
-      bool free = true;
-      for (std::size_t i = 0; free && i < world.size(); ++i)
-        free = !overlaps(at_tips[i], fingers[0]) && !overlaps(at_tips[i], fingers[1]) && !overlaps(at_palm[i], palm);
-      if (free) {
-        chosen = &c;
+      if (!try_grasp(t, c.angle, c.span, c.mid, attempt)) continue;
+      if (!have_first) {
+        first = attempt;
+        have_first = true;
+      }
+      if (attempt.blocker.empty()) {
+        found = true;
         break;
       }
     }
-    if (!chosen) {
-      ++blocked;
+    if (found) {
+      result.grasps.push_back(attempt.grasp);
+      if (static_cast<int>(result.grasps.size()) >= config.top_n) break;
       continue;
     }
-
-    Grasp grasp;
-    grasp.rank = static_cast<int>(result.grasps.size()) + 1;
-    grasp.score = t.top;
-    grasp.centre_world_m = Eigen::Vector3d(centre.x(), centre.y(), t.top);
-    grasp.approach_world = -Eigen::Vector3d::UnitZ();
-    grasp.closing_world = Eigen::Vector3d(std::cos(chosen->angle), std::sin(chosen->angle), 0.0);
-    grasp.X_world_grasp.linear().col(0) = grasp.closing_world;
-    grasp.X_world_grasp.linear().col(2) = grasp.approach_world;
-    grasp.X_world_grasp.linear().col(1) = grasp.approach_world.cross(grasp.closing_world);
-    grasp.X_world_grasp.translation() = grasp.centre_world_m;
-    grasp.opening_m = chosen->span;
-    grasp.finger_depth_m = depth;
-    // Where it is in the image, for logs and pictures.
-    const Eigen::Isometry3d X_CW = frame.camera.X_world_camera.inverse();
-    grasp.centre_camera_m = X_CW * grasp.centre_world_m;
-    grasp.approach_camera = X_CW.linear() * grasp.approach_world;
-    grasp.closing_camera = X_CW.linear() * grasp.closing_world;
-    if (grasp.centre_camera_m.z() > 0) {
-      const Intrinsics& K = frame.camera.intrinsics;
-      grasp.centre_px = project(K, grasp.centre_camera_m);
-      const cv::Point2d tip = project(K, grasp.centre_camera_m + 0.01 * grasp.closing_camera);
-      grasp.theta_rad = std::fmod(std::atan2(tip.y - grasp.centre_px.y, tip.x - grasp.centre_px.x) + 2.0 * M_PI, M_PI);
-      grasp.opening_px = metres_to_pixels(K, grasp.opening_m, grasp.centre_camera_m.z());
+    ++blocked;
+    if (blocked <= 3) {
+      const char* name = mj_id2name(m, mjOBJ_BODY, bodies[static_cast<std::size_t>(t.index)]);
+      blocked_text += std::string(blocked > 1 ? "; " : "") + (name ? name : "?") + ": " +
+                      (have_first ? first.blocker : std::string("not between the fingers"));
     }
-    result.grasps.push_back(grasp);
-    if (static_cast<int>(result.grasps.size()) >= config.top_n) break;
+    if (have_first && config_.offer_blocked && !first.by_cell) fallback.push_back(first.grasp);
   }
+  const bool any_free = !result.grasps.empty();
+  // With no free grasp left, the narrowest grasps of the blocked objects,
+  // highest first: a finger may push a neighbour aside, as on a real cell.
+  for (const Grasp& f : fallback) {
+    if (static_cast<int>(result.grasps.size()) >= config.top_n) break;
+    result.grasps.push_back(f);
+  }
+  for (std::size_t i = 0; i < result.grasps.size(); ++i) result.grasps[i].rank = static_cast<int>(i) + 1;
   result.counts.candidates = static_cast<int>(targets.size());
   result.counts.rejected_candidates = too_wide + blocked;
   if (result.grasps.empty()) {
@@ -326,11 +411,12 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
                   "oracle: no free grasp on any of the %zu objects (%d wider than the stroke allows, %d blocked)",
                   targets.size(), too_wide, blocked);
     result.status = PlanStatus::kEverythingFiltered;
-    result.reason = why;
+    result.reason = why + (blocked_text.empty() ? "" : ": " + blocked_text);
     return result;
   }
   result.status = PlanStatus::kOk;
-  result.reason = "oracle: " + std::to_string(result.grasps.size()) + " grasp(s), highest object first";
+  result.reason = any_free ? "oracle: " + std::to_string(result.grasps.size()) + " grasp(s), highest object first"
+                           : "oracle: every object is blocked; trying the narrowest grasps (" + blocked_text + ")";
   return result;
 }
 

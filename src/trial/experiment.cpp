@@ -297,14 +297,20 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
         trial::Cell c = cell->cell();
         std::unique_ptr<sim::OraclePlanner> oracle;
         if (job.planner.oracle) {
-          oracle = std::make_unique<sim::OraclePlanner>(*cell);
+          sim::OracleConfig oc;
+          const AttemptConfig attempt = job.planner.configure(e.attempt);
+          oc.open_fully = attempt.open_fully;
+          oc.opening_margin_m = attempt.opening_margin_m;
+          oc.floor_clearance_m = attempt.floor_clearance_m;
+          oc.min_finger_depth_m = attempt.min_finger_depth_m;
+          oracle = std::make_unique<sim::OraclePlanner>(*cell, oc);
           c.planner = oracle.get();
         }
         RunConfig rc;
         rc.plan = job.planner.configure(e.plan);
         rc.method = job.planner.name;
         rc.k = e.k;
-        rc.attempt = e.attempt;
+        rc.attempt = job.planner.configure(e.attempt);
         rc.limits = e.limits;
         rc.seed = job.run_seed;
         const int expected = e.scene.objects + 1;

@@ -8,6 +8,11 @@ PlanConfig Method::configure(PlanConfig plan) const {
   return plan;
 }
 
+AttemptConfig Method::configure(AttemptConfig attempt) const {
+  if (oracle) attempt.open_fully = false;
+  return attempt;
+}
+
 std::uint64_t Method::stream() const {
   // 0x100 + the core planner, as before methods had names; the oracle its own.
   return oracle ? 0x140 : 0x100 + static_cast<std::uint64_t>(planner);

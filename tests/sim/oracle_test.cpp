@@ -5,6 +5,7 @@
 #include "binpick/sim/cell.hpp"
 #include "binpick/sim/oracle.hpp"
 #include "binpick/trial/attempt.hpp"
+#include "binpick/trial/method.hpp"
 
 namespace binpick {
 namespace {
@@ -24,6 +25,9 @@ std::unique_ptr<sim::TrialCell> alone(const std::string& object, const std::stri
   return sim::generate_scene(c, catalog(), seed, {});
 }
 
+// The attempt as the oracle method runs it (it opens only as wide as needed).
+trial::AttemptConfig oracle_attempt() { return trial::method_from_string("oracle")->configure(trial::AttemptConfig{}); }
+
 PlanConfig paper_plan() {
   PlanConfig p;
   p.gripper.max_finger_depth_m = 0.04;
@@ -41,7 +45,7 @@ TEST(Oracle, PicksABoxACylinderAndASphereAlone) {
         trial::Cell c = cell->cell();
         c.planner = &oracle;
         trial::AttemptPlan plan{paper_plan(), 1, "oracle"};
-        const trial::AttemptRecord r = trial::run_attempt(c, plan, {}, 1);
+        const trial::AttemptRecord r = trial::run_attempt(c, plan, oracle_attempt(), 1);
         EXPECT_EQ(r.outcome, trial::Outcome::kSuccess)
             << object << " " << environment << " seed " << seed << ": " << trial::to_string(r.outcome) << " "
             << r.reason;
@@ -93,13 +97,16 @@ TEST(Oracle, HighestObjectFirstAndNoFingerOnANeighbour) {
   sim::OraclePlanner oracle(*cell);
   const PlanResult r = oracle.plan(paper_plan(), cell->capture(), 0);
   ASSERT_TRUE(r.ok()) << r.reason;
-  for (std::size_t i = 1; i < r.grasps.size(); ++i)
-    EXPECT_GE(r.grasps[i - 1].centre_world_m.z(), r.grasps[i].centre_world_m.z());
+  EXPECT_EQ(r.reason.find("blocked"), std::string::npos) << r.reason;  // free grasps only
+  for (std::size_t i = 1; i < r.grasps.size(); ++i) {
+    EXPECT_GE(r.grasps[i - 1].score, r.grasps[i].score);  // the objects' tops
+    EXPECT_LE(r.grasps[i].centre_world_m.z(), r.grasps[i].score + 1e-9);  // its top between the fingers
+  }
   // Its first grasp goes down without touching anything before the fingers
   // are around the object.
   trial::Cell cc = cell->cell();
   cc.planner = &oracle;
-  const trial::AttemptRecord a = trial::run_attempt(cc, {paper_plan(), 1, "oracle"}, {}, 1);
+  const trial::AttemptRecord a = trial::run_attempt(cc, {paper_plan(), 1, "oracle"}, oracle_attempt(), 1);
   EXPECT_NE(a.outcome, trial::Outcome::kCollision) << a.reason;
   EXPECT_NE(a.outcome, trial::Outcome::kNoGrasp) << a.reason;
 }

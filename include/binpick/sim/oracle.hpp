@@ -4,7 +4,9 @@
 // takes a top-down grasp across the object's narrowest horizontal extent
 // that the stroke holds (trying wider extents when the fingers would land on
 // something), centred on that extent along the closing direction and on the
-// centre of mass across it, as deep as the fingers reach. A grasp whose
+// centre of mass across it, the pads at the height of the centre of mass
+// within the fingers' reach. It opens the fingers only as wide as the object
+// needs (the attempt's opening rule, see OracleConfig). A grasp whose
 // fingers' or palm's swept footprint meets any geometry (neighbours, the
 // walls, the target above the fingertips outside its extent) is not offered.
 // It is the best a depth-based planner could do in this cell: what it fails
@@ -30,11 +32,22 @@ struct OracleConfig {
   double finger_half_width_m = 0.011;  ///< a finger's half extent across the closing direction, (0, 0.1]
   double tip_below_tcp_m = 0.006;      ///< fingertips below the TCP, [0, 0.1]
   double palm_above_tip_m = 0.072;     ///< the palm's underside above the fingertips, (0, 0.5]
-  double palm_half_x_m = 0.05;         ///< the palm (and the coupling above it), (0, 0.3]
-  double palm_half_y_m = 0.038;        ///< (0, 0.3]
+  double palm_half_x_m = 0.05;         ///< the palm, (0, 0.3]
+  double palm_half_y_m = 0.016;        ///< (0, 0.3]
+  double coupling_above_tip_m = 0.132; ///< the coupling's underside above the fingertips, (0, 0.5]
+  double coupling_radius_m = 0.038;    ///< the coupling (a cylinder; the flange and wrist above are no wider), (0, 0.3]
+  /// How the attempt opens the fingers before the descent (AttemptConfig's
+  /// open_fully and opening_margin_m): fully, or to the object's extent plus
+  /// the margin. The fingers' footprints are checked where they will be.
+  bool open_fully = false;
+  double opening_margin_m = 0.02;      ///< [0, 0.1]
   double clearance_m = 0.003;          ///< footprints are grown by this, [0, 0.05]
   double floor_clearance_m = 0.008;    ///< the TCP at least this above the floor (the attempt's rule), [0, 0.1]
   double min_finger_depth_m = 0.015;   ///< the TCP at least this below the object's top (the attempt's rule), [0, 0.1]
+  /// When no object has a free grasp, offer the narrowest grasp of each
+  /// object blocked by another object (highest first): a finger may push a
+  /// neighbour aside, as on a real cell. Never one blocked by the bin.
+  bool offer_blocked = true;
   int angles = 36;                     ///< closing directions tried over half a turn, [4, 360]
   void validate() const;
 };

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "binpick/core/planner.hpp"
+#include "binpick/trial/attempt.hpp"
 
 namespace binpick::trial {
 
@@ -26,6 +27,10 @@ struct Method {
   std::string description;                  ///< for tables
   /// The plan configuration it runs with, from an experiment's.
   PlanConfig configure(PlanConfig plan) const;
+  /// The attempt it runs with, from an experiment's: the oracle opens the
+  /// fingers only as wide as the object needs (choosing the opening is part
+  /// of planning it); every other method as the experiment says.
+  AttemptConfig configure(AttemptConfig attempt) const;
   /// Its random stream within a scene: methods on the same core planner
   /// share one, so the two GDI readings see the same K and samples.
   std::uint64_t stream() const;
