@@ -6,11 +6,11 @@ label: Clutter(Wood)
 environment: table
 arrangement: clutter
 objects: 20
-planners: [gdi]
+planners: [gdi_max, gdi_share, gdi_share_noise_free, oracle]   # both readings of equation 2, one without the noise, the cell's ceiling (results/gap.md)
 seed: 102
 paper: {not: 20, op: 18, mt: 22, alpha: 90, beta: 90.9}
 k: {min: 6, max: 12}          # the paper: 6 to 12 in clutter, whatever the count
-repeats: 5
+repeats: 10
 pool:
   # Objects an 85 mm two-finger gripper can hold from above in their
   # resting pose with 5 mm to spare on each side (middle dimension at most

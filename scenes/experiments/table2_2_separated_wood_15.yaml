@@ -6,11 +6,11 @@ label: Seperated(Wood)
 environment: table
 arrangement: separated
 objects: 15
-planners: [gdi]
+planners: [gdi_max, gdi_share, gdi_share_noise_free, oracle]   # both readings of equation 2, one without the noise, the cell's ceiling (results/gap.md)
 seed: 202
 paper: {not: 15, op: 15, mt: 15, alpha: 100, beta: 100}
 k: {per_object: true}         # the paper: K = the objects present when separated
-repeats: 5
+repeats: 10
 pool:
   # Objects an 85 mm two-finger gripper can hold from above in their
   # resting pose with 5 mm to spare on each side (middle dimension at most

@@ -7,10 +7,10 @@ label: Clutter(Red)
 environment: bin
 arrangement: clutter
 objects: 10
-planners: [random, centroid, min_eigen_axis, highest_point, gdi]
+planners: [random, centroid, min_eigen_axis, highest_point, gdi_max, gdi_share, oracle]
 seed: 301
 k: {min: 6, max: 12}
-repeats: 5
+repeats: 10
 pool:
   # Objects an 85 mm two-finger gripper can hold from above in their
   # resting pose with 5 mm to spare on each side (middle dimension at most

@@ -7,10 +7,10 @@ label: Seperated(Red)
 environment: bin
 arrangement: separated
 objects: 8
-planners: [random, centroid, min_eigen_axis, highest_point, gdi]
+planners: [random, centroid, min_eigen_axis, highest_point, gdi_max, gdi_share, oracle]
 seed: 302
 k: {per_object: true}
-repeats: 5
+repeats: 10
 pool:
   # Objects an 85 mm two-finger gripper can hold from above in their
   # resting pose with 5 mm to spare on each side (middle dimension at most

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include <opencv2/imgproc.hpp>
@@ -39,6 +40,7 @@ struct TrialOptions {
   std::string object;              // objects try
   int attempts_objects = 0;        // objects try: clutter size
   bool no_sleep = false;           // every object simulated all the time
+  int poses = 10;                  // reproduce, objects isolation: resting poses per object and environment
 };
 
 // Records the overview camera of one cell at 15 frames per simulated second.
@@ -83,18 +85,86 @@ std::string picture_name(const trial::RunJob& job) {
 }
 
 // Runs the experiments and writes every results file together.
+// The isolation table's experiments: each object alone on the table and in
+// the bin, dropped in `poses` random resting poses (one scene each, a
+// clutter drop of one object), one attempt each by the oracle and both GDI
+// readings.
+std::vector<trial::Experiment> isolation_experiments(const std::vector<std::string>& names, int poses,
+                                                     std::uint64_t seed) {
+  std::vector<trial::Experiment> out;
+  for (const auto& name : names) {
+    for (const std::string env : {"table", "bin"}) {
+      trial::Experiment e;
+      e.name = "alone_" + name + "_" + env;
+      e.title = name + " alone, " + env;
+      e.label = "Alone(" + env + ")";
+      e.scene.environment = env;
+      e.scene.arrangement = sim::Arrangement::kClutter;  // a random resting pose
+      e.scene.objects = 1;
+      e.scene.pool = {name};
+      e.k.per_object = true;
+      e.planners = {*trial::method_from_string("oracle"), *trial::method_from_string("gdi_max"),
+                    *trial::method_from_string("gdi_share")};
+      e.repeats = poses;
+      e.seed = seed;
+      e.limits.max_attempts = 1;
+      e.plan.gripper.max_finger_depth_m = 0.04;  // as in the paper's experiments
+      out.push_back(e);
+    }
+  }
+  return out;
+}
+
+int isolation_runs(const std::vector<trial::Experiment>& isolation) {
+  int n = 0;
+  for (const auto& e : isolation) n += e.repeats * static_cast<int>(e.planners.size());
+  return n;
+}
+
+// What the isolation runs are, for objects.md.
+std::vector<trial::IsolationInput> isolation_inputs(const std::vector<trial::Experiment>& isolation,
+                                                    const std::vector<trial::RunRecord>& runs,
+                                                    const std::set<std::string>& pool) {
+  std::vector<trial::IsolationInput> out;
+  for (const auto& e : isolation) {
+    trial::IsolationInput in;
+    in.object = e.scene.pool.front();
+    in.environment = e.scene.environment;
+    in.in_pool = pool.count(in.object) > 0;
+    for (const auto& r : runs)
+      if (r.experiment == e.name) in.runs.push_back(r);
+    out.push_back(std::move(in));
+  }
+  return out;
+}
+
+// The objects the experiments draw.
+std::set<std::string> pool_of(const std::vector<trial::Experiment>& experiments, const objects::Catalog& catalog) {
+  std::set<std::string> names;
+  for (const auto& e : experiments)
+    for (const auto* entry : sim::resolve_pool(e.scene, catalog)) names.insert(entry->name);
+  return names;
+}
+
+constexpr double kOracleTarget = 0.97;  // issue 10: the oracle alone on every pool object
+
 int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions& o, const std::string& command,
                   const std::string& who, const objects::Catalog& catalog,
-                  std::vector<trial::RunRecord>* records = nullptr) {
-  if (o.no_sleep)
+                  std::vector<trial::RunRecord>* records = nullptr,
+                  std::vector<trial::Experiment> isolation = {}, const std::set<std::string>& pool = {}) {
+  if (o.no_sleep) {
     for (auto& e : experiments) e.sleep.enabled = false;
+    for (auto& e : isolation) e.sleep.enabled = false;
+  }
   // Bad input is found before anything runs or is written.
   for (const auto& e : experiments)
     for (const auto& name : e.scene.pool)
       if (!catalog.find(name))
         throw io::InputError(e.source.empty() ? e.name : e.source,
                              "pool: no object '" + name + "' in the catalogue " + catalog.folder);
-  const std::vector<trial::RunJob> jobs = trial::make_jobs(experiments);
+  std::vector<trial::Experiment> all = experiments;
+  all.insert(all.end(), isolation.begin(), isolation.end());
+  const std::vector<trial::RunJob> jobs = trial::make_jobs(all);
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   spdlog::info("{}: {} experiment(s), {} run(s), {} thread(s), results to {}", who, experiments.size(), jobs.size(),
                threads, o.out);
@@ -108,6 +178,7 @@ int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions
   ro.progress = &progress;
   ro.on_cell = [&](const trial::RunJob& job, sim::TrialCell& cell) {
     if (job.repeat != 0 || job.planner != job.experiment->planners.front()) return;
+    if (job.experiment->name.rfind("alone_", 0) == 0 && !isolation.empty()) return;  // no pictures of each object
     cv::Mat3b scene = cell.render_rgb("overview");
     cv::Mat3b top = cell.render_rgb("kinect");
     cv::Mat3b both;
@@ -121,6 +192,7 @@ int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions
   };
   ro.on_first_plan = [&](const trial::RunJob& job, const trial::DepthFrame& frame, const PlanResult& result) {
     if (job.planner.oracle) return;  // no stages to draw
+    if (job.experiment->name.rfind("alone_", 0) == 0 && !isolation.empty()) return;
     const PlanConfig config = job.planner.configure(job.experiment->plan);
     const StagePictures pictures = draw_stages(config, PlanInput{frame.depth, frame.camera, frame.roi}, result);
     auto png = io::encode_png(pictures.overview);
@@ -128,8 +200,12 @@ int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions
     out.add(picture_name(job), std::move(png));
   };
   if (!o.video.empty()) ro.threads = 1;  // the recorder follows the first run's cell
-  const std::vector<trial::RunRecord> runs = trial::run_jobs(jobs, catalog, ro);
+  std::vector<trial::RunRecord> runs = trial::run_jobs(jobs, catalog, ro);
   progress.finish();
+  // The isolation runs come last.
+  const std::vector<trial::RunRecord> alone(runs.begin() + static_cast<std::ptrdiff_t>(runs.size() - isolation_runs(isolation)),
+                                            runs.end());
+  runs.resize(runs.size() - alone.size());
   if (records) *records = runs;
   if (video) {
     video->finish();
@@ -155,10 +231,17 @@ int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions
       if (r.experiment == e.name) s.runs.push_back(r);
     summaries.push_back(std::move(s));
   }
-  out.add("attempts.csv", trial::attempts_csv(prov, runs));
-  out.add("attempts.jsonl", trial::attempts_jsonl(prov, runs));
-  out.add("runs.csv", trial::runs_csv(prov, runs));
-  out.add("tables.md", trial::tables_markdown(prov, summaries));
+  if (!experiments.empty()) {
+    out.add("attempts.csv", trial::attempts_csv(prov, runs));
+    out.add("attempts.jsonl", trial::attempts_jsonl(prov, runs));
+    out.add("runs.csv", trial::runs_csv(prov, runs));
+    out.add("tables.md", trial::tables_markdown(prov, summaries));
+    out.add("gap.md", trial::gap_markdown(prov, summaries));
+  }
+  if (!isolation.empty()) {
+    out.add("objects.md", trial::isolation_markdown(prov, isolation_inputs(isolation, alone, pool), kOracleTarget));
+    out.add("objects_attempts.csv", trial::attempts_csv(prov, alone));
+  }
   nlohmann::json info = {{"tool", "binpick"}, {"version", kVersion}, {"git_commit", kGitCommit}, {"command", command},
                          {"threads", threads}, {"configuration", prov.configuration}};
   out.add("experiments.json", info.dump(2) + "\n");
@@ -190,8 +273,26 @@ int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions
                   rs.size());
     }
   }
-  std::printf("wrote %s/tables.md, attempts.csv, attempts.jsonl, runs.csv, experiments.json and pictures/\n",
-              o.out.c_str());
+  if (!isolation.empty()) {
+    const auto inputs = isolation_inputs(isolation, alone, pool);
+    std::map<std::string, std::pair<int, int>> oracle;  // object -> successes, attempts
+    for (const auto& in : inputs)
+      for (const auto& r : in.runs)
+        if (r.planner == "oracle")
+          for (const auto& a : r.attempts) {
+            oracle[in.object].first += a.success();
+            ++oracle[in.object].second;
+          }
+    int met = 0;
+    for (const auto& [name, sa] : oracle) met += sa.first >= kOracleTarget * sa.second;
+    std::printf("objects alone: the oracle picks %d of %zu objects in at least %.0f%% of its attempts (%s/objects.md)\n",
+                met, oracle.size(), 100 * kOracleTarget, o.out.c_str());
+  }
+  if (experiments.empty())
+    std::printf("wrote %s/objects.md, objects_attempts.csv and experiments.json\n", o.out.c_str());
+  else
+    std::printf("wrote %s/tables.md, gap.md, attempts.csv, attempts.jsonl, runs.csv, experiments.json%s and pictures/\n",
+                o.out.c_str(), isolation.empty() ? "" : ", objects.md, objects_attempts.csv");
   if (errors > 0) {
     std::cerr << who << ": error: " << errors << " run(s) failed in the simulation (see runs.csv)\n";
     return kExitBadInput;
@@ -239,7 +340,13 @@ int run_reproduce(const TrialOptions& o, const std::string& command) {
       experiments.push_back(e);
     }
     if (experiments.empty()) throw io::InputError(sim::data_dir() + "/scenes/experiments", "no experiment files");
-    return run_and_write(experiments, o, command, "binpick reproduce", load_catalog(""));
+    const objects::Catalog catalog = load_catalog("");
+    // Every object of the experiments' pool alone (the isolation table).
+    const std::set<std::string> pool = pool_of(experiments, catalog);
+    std::vector<std::string> names(pool.begin(), pool.end());
+    if (o.quick) names.resize(std::min<std::size_t>(names.size(), 2));
+    const auto isolation = isolation_experiments(names, o.quick ? 1 : o.poses, 7);
+    return run_and_write(experiments, o, command, "binpick reproduce", catalog, nullptr, isolation, pool);
   });
 }
 
@@ -280,6 +387,7 @@ int run_try(const TrialOptions& o, const std::string& command) {
       e.repeats = o.repeats > 0 ? o.repeats : 5;
       e.seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : 7;
       e.plan.gripper.max_finger_depth_m = 0.04;
+      e.planners = {trial::method_for(PlannerKind::kGdi), *trial::method_from_string("oracle")};
       experiments.push_back(e);
     }
     trial::Experiment c;
@@ -299,6 +407,7 @@ int run_try(const TrialOptions& o, const std::string& command) {
     c.repeats = o.repeats > 0 ? o.repeats : 5;
     c.seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : 7;
     c.plan.gripper.max_finger_depth_m = 0.04;
+    c.planners = {trial::method_for(PlannerKind::kGdi), *trial::method_from_string("oracle")};
     experiments.push_back(c);
     TrialOptions opts = o;
     if (opts.out.empty()) opts.out = "results/try_" + o.object;
@@ -306,11 +415,12 @@ int run_try(const TrialOptions& o, const std::string& command) {
     const int code = run_and_write(experiments, opts, command, "binpick objects try", catalog, &runs);
     // The object's own record: the attempts aimed at it, how they ended.
     const std::string prefix = o.object + "_";
+    for (const std::string planner : {"gdi", "oracle"})
     for (const std::string kind : {"alone", "clutter"}) {
       std::map<std::string, int> outcomes;
       int aimed = 0, picked = 0, runs_with = 0, runs_picked = 0;
       for (const auto& run : runs) {
-        if (run.experiment.find("_" + kind + "_") == std::string::npos) continue;
+        if (run.experiment.find("_" + kind + "_") == std::string::npos || run.planner != planner) continue;
         ++runs_with;
         bool got = false;
         for (const auto& a : run.attempts) {
@@ -325,8 +435,8 @@ int run_try(const TrialOptions& o, const std::string& command) {
         }
         runs_picked += got;
       }
-      std::printf("%s %s: picked in %d of %d runs; %d of %d attempts aimed at it succeeded", o.object.c_str(),
-                  kind.c_str(), runs_picked, runs_with, picked, aimed);
+      std::printf("%s %s, %s: picked in %d of %d runs; %d of %d attempts aimed at it succeeded", o.object.c_str(),
+                  kind.c_str(), planner.c_str(), runs_picked, runs_with, picked, aimed);
       std::string reasons;
       for (const auto& [name, count] : outcomes)
         if (name != "success") reasons += (reasons.empty() ? "" : ", ") + name + " " + std::to_string(count);
@@ -334,6 +444,28 @@ int run_try(const TrialOptions& o, const std::string& command) {
     }
     std::printf("pictures: %s/pictures/ (the scene and the first plan of each kind)\n", opts.out.c_str());
     return code;
+  });
+}
+
+// objects isolation: objects alone, the oracle and both GDI readings.
+int run_isolation(const TrialOptions& o, const std::vector<std::string>& requested, const std::string& command) {
+  return guarded("binpick objects isolation", [&] {
+    const objects::Catalog catalog = load_catalog(o.catalog);
+    std::vector<std::string> names = requested;
+    if (names.empty())
+      for (const auto& e : catalog.objects) names.push_back(e.name);
+    for (const auto& n : names)
+      if (!catalog.find(n)) throw io::InputError(catalog.folder, "no object '" + n + "'");
+    // Which of them the paper's experiments draw.
+    std::vector<trial::Experiment> experiments;
+    for (const std::string& name : trial::experiment_names())
+      experiments.push_back(trial::read_experiment(trial::experiment_path(name)));
+    const std::set<std::string> pool = o.catalog.empty() ? pool_of(experiments, catalog) : std::set<std::string>{};
+    TrialOptions opts = o;
+    if (opts.out.empty()) opts.out = "results/isolation";
+    return run_and_write({}, opts, command, "binpick objects isolation", catalog, nullptr,
+                         isolation_experiments(names, o.poses, o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : 7),
+                         pool);
   });
 }
 
@@ -377,7 +509,10 @@ void add_trial_commands(CLI::App& app, const std::string& command, std::function
   CLI::App* rp = app.add_subcommand(
       "reproduce", "Run every experiment of scenes/experiments (the paper's Tables I-III) and write results/ "
                    "with the paper's numbers beside binpick's. --quick: one repeat of 3 objects each (CI).");
-  rp->add_flag("--quick", r->quick, "One repeat, at most 3 objects per experiment");
+  rp->add_flag("--quick", r->quick, "One repeat, at most 3 objects per experiment; 2 objects alone, 1 pose each");
+  rp->add_option("--poses", r->poses, "Resting poses of each pool object alone, per environment (objects.md)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   r->out = "results";
   rp->add_option("--out", r->out, "Output folder")->capture_default_str();
   common_options(rp, *r);
@@ -385,6 +520,24 @@ void add_trial_commands(CLI::App& app, const std::string& command, std::function
 }
 
 void add_objects_try_command(CLI::App& objects_app, const std::string& command, std::function<int()>& run) {
+  {
+    auto o = std::make_shared<TrialOptions>();
+    auto names = std::make_shared<std::vector<std::string>>();
+    CLI::App* t = objects_app.add_subcommand(
+        "isolation", "Each object alone on the table and in the bin in random resting poses, one attempt per pose "
+                     "by the oracle (the cell's ceiling) and by both GDI readings: DIR/objects.md with the "
+                     "successes and the oracle's failure reasons, and the attempt log.");
+    t->add_option("names", *names, "Objects (default: every object of the catalogue)");
+    t->add_option("--catalog", o->catalog, "Catalogue file or folder (default: the built-in one)");
+    t->add_option("--poses", o->poses, "Resting poses per object and environment")
+        ->check(CLI::Range(1, 1000))
+        ->capture_default_str();
+    t->add_option("--seed", o->seed, "Scene seed (default 7)")->check(CLI::NonNegativeNumber);
+    t->add_option("--out", o->out, "Output folder (default: results/isolation)");
+    t->add_option("--threads", o->threads, "Simulations at once (0: every core)")->check(CLI::Range(0, 256));
+    add_no_sleep(t, *o);
+    t->callback([&run, o, names, command] { run = [o, names, command] { return run_isolation(*o, *names, command); }; });
+  }
   auto o = std::make_shared<TrialOptions>();
   CLI::App* t = objects_app.add_subcommand(
       "try", "Try an object in simulated trials before a real run: alone on the table and in the bin, and in "

@@ -205,9 +205,7 @@ void SceneGenConfig::validate() const {
   detail::check_range("scene.min_smallest_dimension_m", min_smallest_dimension_m, 0.0, 10.0);
 }
 
-namespace {
-std::unique_ptr<TrialCell> generate_once(const SceneGenConfig& config, const objects::Catalog& catalog,
-                                         std::uint64_t seed, const TrialCellConfig& cell_config) {
+std::vector<const objects::CatalogEntry*> resolve_pool(const SceneGenConfig& config, const objects::Catalog& catalog) {
   std::vector<const objects::CatalogEntry*> pool;
   if (config.pool.empty()) {
     for (const auto& e : catalog.objects) pool.push_back(&e);
@@ -229,6 +227,13 @@ std::unique_ptr<TrialCell> generate_once(const SceneGenConfig& config, const obj
     }
     pool = fit;
   }
+  return pool;
+}
+
+namespace {
+std::unique_ptr<TrialCell> generate_once(const SceneGenConfig& config, const objects::Catalog& catalog,
+                                         std::uint64_t seed, const TrialCellConfig& cell_config) {
+  std::vector<const objects::CatalogEntry*> pool = resolve_pool(config, catalog);
   if (pool.empty()) throw std::invalid_argument("scene.pool: no objects to draw from");
   detail::Rng rng(detail::derive_seed(seed, 0x5ce));
   // Without repeats while the pool lasts (a seeded Fisher-Yates shuffle).

@@ -292,6 +292,7 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
       try {
         sim::TrialCellConfig cell_config;
         cell_config.sleep = e.sleep;
+        if (job.planner.noise_free) cell_config.noise.model = synth::NoiseModel::kNone;
         std::unique_ptr<sim::TrialCell> cell = sim::generate_scene(e.scene, catalog, job.scene_seed, cell_config);
         if (options.on_cell) options.on_cell(job, *cell);
         trial::Cell c = cell->cell();

@@ -45,6 +45,11 @@ std::vector<Method> all_methods() {
   share.gdi_score = GdiScore::kFreeFraction;
   share.description = "GDI, as the text describes (share of positive deviations)";
   out.push_back(share);
+  Method clean = share;
+  clean.name = "gdi_share_noise_free";
+  clean.noise_free = true;
+  clean.description = "gdi_share on the rendered depth without the Kinect's noise (the same scenes)";
+  out.push_back(clean);
   Method oracle;
   oracle.name = "oracle";
   oracle.oracle = true;

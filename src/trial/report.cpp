@@ -8,6 +8,7 @@
 #include <locale>
 #include <map>
 #include <set>
+#include <tuple>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -261,11 +262,14 @@ struct PlannerRuns {
 MeanCi alpha_of(const PlannerRuns& r) { return r.ci([](const RunMetrics& m) { return m.alpha; }); }
 MeanCi beta_of(const PlannerRuns& r) { return r.ci([](const RunMetrics& m) { return m.beta; }); }
 
-const std::vector<std::string> kTable12Order = {"gdi",    "gdi_max",        "gdi_share",    "oracle",
-                                                "random", "centroid",       "min_eigen_axis", "highest_point"};
+const std::vector<std::string> kTable12Order = {"gdi",    "gdi_max",  "gdi_share",      "gdi_share_noise_free", "oracle",
+                                                "random", "centroid", "min_eigen_axis", "highest_point"};
 const std::vector<std::string> kBaselines = {"random", "centroid", "min_eigen_axis", "highest_point"};
-const std::vector<std::string> kTable3Order = {"random", "centroid", "min_eigen_axis", "highest_point",
-                                               "gdi",    "gdi_max",  "gdi_share",      "oracle"};
+const std::vector<std::string> kTable3Order = {"random",    "centroid",
+                                               "min_eigen_axis", "highest_point",
+                                               "gdi",       "gdi_max",
+                                               "gdi_share", "gdi_share_noise_free",
+                                               "oracle"};
 
 bool is_gdi(const std::string& planner) { return planner.rfind("gdi", 0) == 0; }
 
@@ -554,6 +558,169 @@ std::string method_legend(const std::vector<ExperimentSummaryInput>& experiments
 }
 
 }  // namespace
+
+std::string gap_markdown(const ReportProvenance& provenance, const std::vector<ExperimentSummaryInput>& experiments) {
+  struct Step {
+    std::string method;  // "" for the paper's row or a step not measured
+    std::string title;
+    std::string changes;  // what differs from the step above
+  };
+  const std::vector<Step> steps = {
+      {"", "paper (the real cell)", "the paper's average over its rows"},
+      {"oracle", "oracle, this cell", "the simulated cell and its objects: the true scene's best top-down grasp"},
+      {"", "GDI with the true segmentation", "not measured yet (one cluster per visible object, its true axis)"},
+      {"gdi_share_noise_free", "GDI, share of positive deviations, noise-free depth",
+       "the grasp is chosen from depth by GDI's five stages, not from the true scene"},
+      {"gdi_share", "GDI, share of positive deviations, Kinect V1 noise", "the Kinect V1's noise on the depth"},
+      {"gdi_max", "GDI, eq. 2 as printed (max deviation), Kinect V1 noise",
+       "equation 2 read as printed (the maximum) instead of as the text describes (the share)"},
+      {"", "protocol: failure memory, a plan with no executable grasp", "not measured yet"},
+  };
+  std::string s = "# binpick: the gap to the paper, step by step\n\n";
+  s += "_binpick " + one_line(provenance.version) + ", commit " + one_line(provenance.git_commit) + "_  \n";
+  s += "_command: " + code_span(provenance.command) + "_\n\n";
+  s += "Each row changes one thing from the row above, on the same scenes and seeds (each repeat of an "
+       "experiment is one scene, the same for every method). alpha and beta: mean ± 95% CI over the runs of "
+       "the table's experiments. Change: the paired difference from the last measured row above over the runs both have "
+       "(same experiment and repeat), mean ± 95% CI; from the paper, the difference of the means. Runs that "
+       "ended in a simulation error are left out.\n";
+  for (const auto& [table, arrangement, paper_alpha_text] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{{"I", "clutter", "88.18"},
+                                                                      {"II", "separated", "95.55"}}) {
+    // (planner) -> (experiment, repeat) -> metrics
+    std::map<std::string, std::map<std::pair<std::string, int>, RunMetrics>> by;
+    std::vector<double> paper_alpha, paper_beta;
+    for (const auto& e : experiments) {
+      if (e.table != table) continue;
+      if (e.paper) {
+        paper_alpha.push_back(e.paper->alpha_pct);
+        paper_beta.push_back(e.paper->beta_pct);
+      }
+      for (const auto& run : e.runs)
+        if (run.end != RunEnd::kError) by[run.planner][{e.name, run.repeat}] = metrics(run);
+    }
+    s += "\n## Table " + table + " (" + arrangement + ")\n\n";
+    MdTable t({"Step", "What changes from the row above", "alpha (%)", "change (pp)", "beta (%)", "runs"},
+              {false, false, true, true, true, true});
+    const std::map<std::pair<std::string, int>, RunMetrics>* previous = nullptr;
+    double previous_alpha = paper_alpha.empty() ? NAN : mean_ci95(paper_alpha).mean;
+    bool previous_is_paper = true;
+    for (const Step& step : steps) {
+      if (step.method.empty() && step.title.rfind("paper", 0) == 0) {
+        t.add({step.title, step.changes, paper_alpha.empty() ? kDash : fixed(mean_ci95(paper_alpha).mean, 2), kDash,
+               paper_beta.empty() ? kDash : fixed(mean_ci95(paper_beta).mean, 2), kDash});
+        continue;
+      }
+      const auto it = step.method.empty() ? by.end() : by.find(step.method);
+      if (it == by.end()) {
+        t.add({step.title, step.changes, kDash, kDash, kDash, "0"});
+        continue;
+      }
+      std::vector<double> alpha, beta;
+      for (const auto& [key, m] : it->second) {
+        alpha.push_back(100 * m.alpha);
+        beta.push_back(100 * m.beta);
+      }
+      const MeanCi a = mean_ci95(alpha);
+      std::string change = kDash;
+      if (previous_is_paper && std::isfinite(previous_alpha)) {
+        change = fixed(a.mean - previous_alpha, 1);
+      } else if (previous) {
+        std::vector<double> d;
+        for (const auto& [key, m] : it->second) {
+          const auto p = previous->find(key);
+          if (p != previous->end()) d.push_back(100 * (m.alpha - p->second.alpha));
+        }
+        change = ci_text(mean_ci95(d), 1) + " (n=" + std::to_string(d.size()) + ")";
+      }
+      t.add({step.title + " (`" + step.method + "`)", step.changes, ci_text(a, 2), change,
+             ci_text(mean_ci95(beta), 2), std::to_string(alpha.size())});
+      previous = &it->second;
+      previous_alpha = a.mean;
+      previous_is_paper = false;
+    }
+    s += t.str();
+  }
+  return s;
+}
+
+std::string isolation_markdown(const ReportProvenance& provenance, const std::vector<IsolationInput>& objects,
+                               double target) {
+  struct Tally {
+    int attempts = 0, successes = 0;
+    std::map<std::string, int> failures;
+    void add(const RunRecord& run) {
+      for (const auto& a : run.attempts) {
+        ++attempts;
+        if (a.success()) ++successes;
+        else ++failures[to_string(a.outcome)];
+      }
+      if (run.end == RunEnd::kError) ++failures["error"];
+    }
+    std::string text() const {
+      if (attempts == 0) return kDash;
+      return std::to_string(successes) + "/" + std::to_string(attempts);
+    }
+    std::string pct() const { return attempts == 0 ? kDash : fixed(100.0 * successes / attempts, 0); }
+    std::string reasons() const {
+      std::string r;
+      for (const auto& [k, n] : failures) r += (r.empty() ? "" : ", ") + k + " " + std::to_string(n);
+      return r.empty() ? kDash : r;
+    }
+  };
+  // object -> (method, environment) -> tally; objects in first-seen order.
+  std::vector<std::string> names, methods;
+  std::map<std::string, bool> pool;
+  std::map<std::string, std::map<std::pair<std::string, std::string>, Tally>> t;
+  for (const auto& o : objects) {
+    add_unique(names, o.object);
+    pool[o.object] = pool[o.object] || o.in_pool;
+    for (const auto& run : o.runs) {
+      add_unique(methods, run.planner);
+      t[o.object][{run.planner, o.environment}].add(run);
+      t[o.object][{run.planner, "all"}].add(run);
+    }
+  }
+  methods = ordered_planners(methods, {"oracle", "gdi", "gdi_max", "gdi_share"});
+  std::vector<std::string> header = {"Object", "Pool"};
+  std::vector<bool> right = {false, false};
+  for (const auto& m : methods) {
+    header.insert(header.end(), {m + " table", m + " bin", m + " (%)"});
+    right.insert(right.end(), {true, true, true});
+  }
+  header.push_back("oracle failures");
+  right.push_back(false);
+  MdTable table(header, right);
+  std::vector<std::string> below;
+  int pool_count = 0;
+  for (const auto& name : names) {
+    std::vector<std::string> row = {name, pool[name] ? "yes" : ""};
+    for (const auto& m : methods) {
+      auto& by = t[name];
+      row.insert(row.end(), {by[{m, "table"}].text(), by[{m, "bin"}].text(), by[{m, "all"}].pct()});
+    }
+    const Tally& oracle = t[name][{"oracle", "all"}];
+    row.push_back(oracle.reasons());
+    table.add(row);
+    if (pool[name]) {
+      ++pool_count;
+      if (oracle.attempts > 0 && oracle.successes < target * oracle.attempts) below.push_back(name);
+    }
+  }
+  std::string s = "# binpick: every object alone\n\n";
+  s += "_binpick " + one_line(provenance.version) + ", commit " + one_line(provenance.git_commit) + "_  \n";
+  s += "_command: " + code_span(provenance.command) + "_\n\n";
+  s += "Each object alone on the table and alone in the bin, dropped in random orientations so that it rests "
+       "in a random pose (one scene per pose, the same scenes for every method); one attempt per pose. "
+       "Successes/attempts per environment, and the share over both. The oracle plans from the true scene "
+       "(the cell's ceiling); the GDI forms from the Kinect's depth. Pool: drawn by the paper's experiments.\n\n";
+  s += table.str();
+  s += "\nPool objects the oracle picks in fewer than " + fixed(100.0 * target, 0) + " % of its attempts: ";
+  if (below.empty()) s += "none";
+  for (std::size_t i = 0; i < below.size(); ++i) s += (i ? ", " : "") + std::string("`") + below[i] + "`";
+  s += " (" + std::to_string(below.size()) + " of " + std::to_string(pool_count) + ").\n";
+  return s;
+}
 
 std::string tables_markdown(const ReportProvenance& provenance, const std::vector<ExperimentSummaryInput>& experiments) {
   std::string s = "# binpick results: the tables of Pharswan et al.\n\n";

@@ -1,4 +1,5 @@
 #include "binpick/trial/report.hpp"
+#include "binpick/trial/method.hpp"
 
 #include <clocale>
 #include <limits>
@@ -420,6 +421,113 @@ TEST(TablesMarkdown, EmptyInputSaysSo) {
   const std::string md = tables_markdown(provenance(), {});
   EXPECT_NE(md.find("## Table I — cluttered environment\n\n_No experiments for this table._"), std::string::npos);
   EXPECT_NE(md.find("## Failure reasons\n\n_No runs._"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace binpick::trial
+
+namespace binpick::trial {
+namespace {
+
+// Table I with the oracle and both GDI readings on the same two scenes.
+std::vector<ExperimentSummaryInput> ledger_experiments() {
+  ExperimentSummaryInput e;
+  e.name = "table1_clutter";
+  e.table = "I";
+  e.label = "Clutter(Red)";
+  e.arrangement = "clutter";
+  e.paper = PaperRow{4, 4, 4, 100, 100};
+  e.runs = {run_of(e.name, "oracle", 0, 4, "SSSS", RunEnd::kCleared),
+            run_of(e.name, "oracle", 1, 4, "SSFSS", RunEnd::kCleared),
+            run_of(e.name, "gdi_share", 0, 4, "SSFSS", RunEnd::kCleared),
+            run_of(e.name, "gdi_share", 1, 4, "SFFSS", RunEnd::kCleared),
+            run_of(e.name, "gdi_max", 0, 4, "SFFFFF", RunEnd::kFailureCap),
+            run_of(e.name, "gdi_max", 1, 4, "FSFFFFF", RunEnd::kFailureCap)};
+  return {e};
+}
+
+TEST(GapMarkdown, StepsFromThePaperToGdiInOrderWithPairedChanges) {
+  const std::string md = gap_markdown(provenance(), ledger_experiments());
+  EXPECT_EQ(md.rfind("# binpick: the gap to the paper", 0), 0u);
+  const auto rows = table_rows(md, "## Table I (clutter)");
+  ASSERT_EQ(rows.size(), 8u);  // header + 7 steps
+  EXPECT_EQ(rows[1][0], "paper (the real cell)");
+  EXPECT_EQ(rows[1][2], "100.00");
+  EXPECT_EQ(rows[2][0], "oracle, this cell (`oracle`)");
+  // OP 4 and 3 of 4: alpha 100, 75 -> 87.5; from the paper's 100: -12.5.
+  EXPECT_EQ(rows[2][2].substr(0, 5), "87.50");
+  EXPECT_EQ(rows[2][3], "-12.5");
+  EXPECT_EQ(rows[3][0], "GDI with the true segmentation");
+  EXPECT_EQ(rows[3][5], "0");  // not measured
+  EXPECT_EQ(rows[4][5], "0");  // no noise-free runs here
+  EXPECT_EQ(rows[5][0], "GDI, share of positive deviations, Kinect V1 noise (`gdi_share`)");
+  // gdi_share OP 3, 2 (75, 50) against the oracle's 100, 75: -25 on each scene.
+  EXPECT_EQ(rows[5][3], "-25.0 ± 0.0 (n=2)");
+  // gdi_max OP 1, 1 (25, 25) against gdi_share's 75, 50: -50, -25.
+  EXPECT_EQ(rows[6][3].substr(0, 5), "-37.5");
+  EXPECT_NE(rows[7][0].find("protocol"), std::string::npos);
+  // Table II has no runs: its steps are there, unmeasured.
+  const auto ii = table_rows(md, "## Table II (separated)");
+  ASSERT_EQ(ii.size(), 8u);
+  EXPECT_EQ(ii[2][5], "0");
+}
+
+TEST(TablesMarkdown, ListsBothGdiReadingsAndTheOracleWithTheirMeaning) {
+  const std::string md = tables_markdown(provenance(), ledger_experiments());
+  const auto rows = table_rows(md, "## Table I — cluttered environment");
+  EXPECT_FALSE(find_row(rows, "Clutter(Red)", "binpick gdi_max (n=2)").empty());
+  EXPECT_FALSE(find_row(rows, "Clutter(Red)", "binpick gdi_share (n=2)").empty());
+  EXPECT_FALSE(find_row(rows, "Clutter(Red)", "binpick oracle (n=2)").empty());
+  EXPECT_NE(md.find("- `gdi_max`: GDI, eq. 2 as printed (max deviation)"), std::string::npos);
+  EXPECT_NE(md.find("- `gdi_share`: GDI, as the text describes (share of positive deviations)"), std::string::npos);
+  EXPECT_NE(md.find("- `oracle`: oracle"), std::string::npos);
+  // Table III falls back to their Table I runs (marked), after the baselines.
+  const auto iii = table_rows(md, "## Table III — comparison of strategies");
+  ASSERT_GE(iii.size(), 8u);
+  EXPECT_EQ(iii[5][0], "gdi_max");
+  EXPECT_EQ(iii[6][0], "gdi_share");
+  EXPECT_EQ(iii[7][0], "oracle");
+  EXPECT_EQ(iii[7][1], "87.50 ± 158.83 †");
+}
+
+TEST(IsolationMarkdown, CountsEachMethodPerEnvironmentAndNamesPoolObjectsBelowTarget) {
+  IsolationInput soap_table{"soap", "table", true, {run_of("alone_soap_table", "oracle", 0, 1, "S", RunEnd::kCleared),
+                                                    run_of("alone_soap_table", "oracle", 1, 1, "F", RunEnd::kAttemptCap),
+                                                    run_of("alone_soap_table", "gdi_max", 0, 1, "S", RunEnd::kCleared)}};
+  IsolationInput soap_bin{"soap", "bin", true, {run_of("alone_soap_bin", "oracle", 0, 1, "S", RunEnd::kCleared)}};
+  IsolationInput ball{"ball", "table", false, {run_of("alone_ball_table", "oracle", 0, 1, "F", RunEnd::kAttemptCap)}};
+  const std::string md = isolation_markdown(provenance(), {soap_table, soap_bin, ball}, 0.97);
+  const auto rows = table_rows("## all\n" + md, "## all");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0][2], "oracle table");
+  EXPECT_EQ(rows[1], (std::vector<std::string>{"soap", "yes", "1/2", "1/1", "67", "1/1", "—", "100", "slipped 1"}));
+  EXPECT_EQ(rows[2][1], "");
+  // Only pool objects are held to the target.
+  EXPECT_NE(md.find("fewer than 97 % of its attempts: `soap` (1 of 1)"), std::string::npos);
+}
+
+TEST(Methods, NamesReadingsAndStreams) {
+  EXPECT_EQ(method_names(),
+            "random, centroid, min_eigen_axis, highest_point, gdi, gdi_max, gdi_share, gdi_share_noise_free, oracle");
+  EXPECT_FALSE(method_from_string("gdi_mean"));
+  const Method max = *method_from_string("gdi_max");
+  const Method share = *method_from_string("gdi_share");
+  EXPECT_EQ(max.configure(PlanConfig{}).gdi.score, GdiScore::kMaxDeviation);
+  PlanConfig p;
+  p.gdi.score = GdiScore::kMaxDeviation;
+  EXPECT_EQ(share.configure(p).gdi.score, GdiScore::kFreeFraction);
+  EXPECT_EQ(share.configure(p).planner, PlannerKind::kGdi);
+  EXPECT_EQ(method_from_string("centroid")->configure(p).planner, PlannerKind::kCentroid);
+  // The GDI forms share the scene's random stream (same K, same samples),
+  // the oracle has its own; the old per-planner streams are kept.
+  EXPECT_EQ(max.stream(), share.stream());
+  EXPECT_EQ(max.stream(), method_for(PlannerKind::kGdi).stream());
+  EXPECT_EQ(max.stream(), 0x100u + static_cast<unsigned>(PlannerKind::kGdi));
+  EXPECT_NE(method_from_string("oracle")->stream(), max.stream());
+  // Only the oracle opens just as wide as it needs.
+  EXPECT_FALSE(method_from_string("oracle")->configure(AttemptConfig{}).open_fully);
+  EXPECT_TRUE(share.configure(AttemptConfig{}).open_fully);
+  EXPECT_TRUE(method_from_string("gdi_share_noise_free")->noise_free);
 }
 
 }  // namespace

@@ -180,6 +180,11 @@ struct SceneGenConfig {
   void validate() const;
 };
 
+/// The catalogue entries a scene draws from: config.pool (or the whole
+/// catalogue) less those outside the dimension limits. Throws
+/// std::invalid_argument for a name the catalogue does not have.
+std::vector<const objects::CatalogEntry*> resolve_pool(const SceneGenConfig& config, const objects::Catalog& catalog);
+
 /// Draws the objects (without repeats while the pool lasts) and their poses
 /// from `seed`, builds the cell and settles it: clutter drops them in random
 /// poses above the task-space; separated stands them apart in their natural

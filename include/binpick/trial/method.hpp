@@ -6,6 +6,7 @@
 //   gdi        GDI as the experiment's plan configuration says (gdi.score)
 //   gdi_max    GDI, equation 2 as printed: the largest depth deviation
 //   gdi_share  GDI as the text describes it: the share of positive deviations
+//   gdi_share_noise_free  gdi_share on the rendered depth without the Kinect's noise
 //   oracle     the true scene's best top-down grasp (simulation only)
 #pragma once
 
@@ -24,6 +25,7 @@ struct Method {
   PlannerKind planner = PlannerKind::kGdi;  ///< the core planner (unused by the oracle)
   std::optional<GdiScore> gdi_score;        ///< the reading of equation 2 it forces, if any
   bool oracle = false;                      ///< plans from the simulation's ground truth
+  bool noise_free = false;                  ///< sees the rendered depth without the camera's noise
   std::string description;                  ///< for tables
   /// The plan configuration it runs with, from an experiment's.
   PlanConfig configure(PlanConfig plan) const;

@@ -58,6 +58,30 @@ std::string runs_csv(const ReportProvenance& provenance, const std::vector<RunRe
 /// the paper's row, plus the failure reasons per planner.
 std::string tables_markdown(const ReportProvenance& provenance, const std::vector<ExperimentSummaryInput>& experiments);
 
+/// gap.md: for clutter (Table I) and separated (Table II), the paper's
+/// average to binpick's GDI in measured steps on the same scenes and seeds:
+/// the oracle (the cell's ceiling), GDI on noise-free depth, GDI on the
+/// Kinect's depth under each reading of equation 2, each with its alpha and
+/// beta (mean and 95% CI over runs) and the paired change from the step
+/// above (over the runs both have on the same scene). Steps not yet measured
+/// are listed as such.
+std::string gap_markdown(const ReportProvenance& provenance, const std::vector<ExperimentSummaryInput>& experiments);
+
+/// One object alone (the isolation table): its runs in one environment.
+struct IsolationInput {
+  std::string object;
+  std::string environment;      ///< "table" or "bin"
+  bool in_pool = false;         ///< one the paper's experiments draw
+  std::vector<RunRecord> runs;  ///< every method and resting pose
+};
+
+/// objects.md: for each object, each method's successes over its attempts
+/// alone on the table and in the bin (one attempt per resting pose), the
+/// oracle's failure reasons, and which pool objects the oracle picks in
+/// fewer than `target` (a fraction) of its attempts.
+std::string isolation_markdown(const ReportProvenance& provenance, const std::vector<IsolationInput>& objects,
+                               double target);
+
 /// The attempt log without its wall-time columns, for byte comparisons
 /// between runs (same seeds -> same text).
 std::string attempts_fingerprint(const std::vector<RunRecord>& runs);
