@@ -66,6 +66,7 @@ struct PlanOptions {
   std::string config_file;
   std::string scene = "clutter";
   std::string planner;
+  std::string gdi_score;  // "", max_deviation or free_fraction
   std::uint64_t seed = 0;
   double depth_unit_m = 0.001;
   double noise_sigma_m = 0.0;
@@ -79,6 +80,8 @@ int run_plan(const PlanOptions& o, const std::string& command) {
     if (!o.config_file.empty()) file = io::read_plan_config(o.config_file);
     PlanConfig& config = file.config;
     if (!o.planner.empty()) config.planner = *planner_from_string(o.planner);
+    if (!o.gdi_score.empty())
+      config.gdi.score = o.gdi_score == "free_fraction" ? GdiScore::kFreeFraction : GdiScore::kMaxDeviation;
 
     PlanInput input;
     io::Provenance prov{"binpick", kVersion, kGitCommit, command, o.seed, "", ""};
@@ -199,6 +202,10 @@ void add_plan_command(CLI::App& app, const std::string& command, std::function<i
       ->check([](const std::string& v) {
         return planner_from_string(v) ? std::string() : "unknown planner '" + v + "'";
       });
+  sub->add_option("--gdi-score", o->gdi_score,
+                  "GDI's reading of equation 2: max_deviation (as printed) or free_fraction (the text's share of "
+                  "positive deviations); default: the config's (gdi.score)")
+      ->check(CLI::IsMember({"max_deviation", "free_fraction"}));
   sub->add_option("--seed", o->seed, "Seed for every random choice")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

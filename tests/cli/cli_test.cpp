@@ -160,6 +160,18 @@ TEST_F(Cli, EveryPlannerRunsByName) {
   }
 }
 
+TEST_F(Cli, BothReadingsOfEquationTwoAreSelectable) {
+  for (const char* score : {"max_deviation", "free_fraction"}) {
+    const Outcome r = run(std::string("plan --scene separated --gdi-score ") + score + " --out " + path(score));
+    ASSERT_EQ(r.code, 0) << score << ": " << r.err;
+    const auto j = nlohmann::json::parse(slurp(path(std::string(score) + "/grasps.json")));
+    EXPECT_EQ(j["config"]["gdi"]["score"], score) << j.dump();
+  }
+  const Outcome bad = run("plan --scene separated --gdi-score mean --out " + path("bad"));
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_FALSE(fs::exists(path("bad")));
+}
+
 TEST_F(Cli, AnEmptyFloorIsNoGrasp) {
   write("floor.png", binpick::io::encode_depth_png(binpick::DepthImage(480, 640, 1.3f)));
   write_camera("camera.yaml");
@@ -452,6 +464,43 @@ TEST_F(Cli, TrialRunsAnExperimentFileAndWritesItsResults) {
   EXPECT_NE(r.out.find("sep2"), std::string::npos);
 }
 
+TEST_F(Cli, TrialRunsBothGdiReadingsAndTheOracleOnTheSameScene) {
+  std::string yaml = experiment_yaml("three", "");
+  yaml.replace(yaml.find("planners: [gdi]"), 15, "planners: [gdi_max, gdi_share, oracle]");
+  write("three.yaml", yaml);
+  const Outcome r = run("trial --experiment " + path("three.yaml") + " --threads 2 --out " + path("out"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string tables = slurp(path("out/tables.md"));
+  for (const char* m : {"binpick gdi_max (n=1)", "binpick gdi_share (n=1)", "binpick oracle (n=1)"})
+    EXPECT_NE(tables.find(m), std::string::npos) << m << "\n" << tables;
+  const std::string gap = slurp(path("out/gap.md"));
+  EXPECT_NE(gap.find("oracle, this cell (`oracle`)"), std::string::npos) << gap;
+  const std::string csv = slurp(path("out/attempts.csv"));
+  for (const char* m : {"three,gdi_max,0,", "three,gdi_share,0,", "three,oracle,0,"})
+    EXPECT_NE(csv.find(m), std::string::npos) << m;
+  // --planner takes any method, listed or not.
+  const Outcome one = run("trial --experiment " + path("three.yaml") + " --planner gdi_share_noise_free --out " +
+                          path("one"));
+  ASSERT_EQ(one.code, 0) << one.err;
+  EXPECT_NE(slurp(path("one/attempts.csv")).find("three,gdi_share_noise_free,0,"), std::string::npos);
+  yaml.replace(yaml.find("oracle]"), 7, "oracel]");
+  yaml.replace(0, yaml.find('\n'), "name: typo_method");
+  write("typo_method.yaml", yaml);
+  fs::remove_all(path("out"));
+  expect_bad_input("trial --experiment " + path("typo_method.yaml"), "typo_method.yaml", "unknown planner 'oracel'");
+}
+
+TEST_F(Cli, ObjectsIsolationWritesTheTableOfObjectsAlone) {
+  const Outcome r = run("objects isolation soap_bar --poses 1 --threads 2 --out " + path("iso"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string md = slurp(path("iso/objects.md"));
+  EXPECT_NE(md.find("| soap_bar "), std::string::npos) << md;
+  EXPECT_NE(md.find("oracle table"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(path("iso/objects_attempts.csv")));
+  EXPECT_FALSE(fs::exists(path("iso/tables.md")));  // no experiments, no tables
+  expect_bad_input("objects isolation no_such_object", "objects", "no object 'no_such_object'");
+}
+
 TEST_F(Cli, TrialRejectsBadExperimentsAndWritesNothing) {
   expect_bad_input("trial --experiment " + path("missing.yaml"), "missing.yaml", "no such experiment file");
   write("typo.yaml", experiment_yaml("typo", "repeets: 3\n"));
@@ -477,8 +526,9 @@ TEST_F(Cli, ObjectsTryRunsAnImportedMesh) {
   r = run("objects try my_block --catalog " + path("user") + " --attempts 1 --clutter 2 --threads 2 --out " +
           path("try"));
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("my_block alone: picked in"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("my_block clutter: picked in"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("my_block alone, gdi: picked in"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("my_block clutter, gdi: picked in"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("my_block alone, oracle: picked in"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(path("try/tables.md")));
   EXPECT_TRUE(fs::exists(path("try/pictures/try_my_block_alone_table__scene.png")));
   // Every run had the block in it.
