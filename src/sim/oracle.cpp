@@ -396,8 +396,8 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
     if (have_first && config_.offer_blocked && !first.by_cell) fallback.push_back(first.grasp);
   }
   const bool any_free = !result.grasps.empty();
-  // With no free grasp left, the narrowest grasps of the blocked objects,
-  // highest first: a finger may push a neighbour aside, as on a real cell.
+  // After the free grasps, the narrowest grasps of the objects blocked by a
+  // neighbour, highest first: a finger may push it aside, as on a real cell.
   for (const Grasp& f : fallback) {
     if (static_cast<int>(result.grasps.size()) >= config.top_n) break;
     result.grasps.push_back(f);

@@ -8,7 +8,6 @@
 #include <locale>
 #include <map>
 #include <set>
-#include <tuple>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -543,6 +542,12 @@ std::string runs_csv(const ReportProvenance& provenance, const std::vector<RunRe
 
 namespace {
 
+/// A results page's title and the provenance lines under it.
+std::string markdown_heading(const std::string& title, const ReportProvenance& provenance) {
+  return title + "\n\n_binpick " + one_line(provenance.version) + ", commit " + one_line(provenance.git_commit) +
+         "_  \n_command: " + code_span(provenance.command) + "_\n\n";
+}
+
 /// What each method named in the tables is.
 std::string method_legend(const std::vector<ExperimentSummaryInput>& experiments) {
   std::vector<std::string> seen;
@@ -576,17 +581,14 @@ std::string gap_markdown(const ReportProvenance& provenance, const std::vector<E
        "equation 2 read as printed (the maximum) instead of as the text describes (the share)"},
       {"", "protocol: failure memory, a plan with no executable grasp", "not measured yet"},
   };
-  std::string s = "# binpick: the gap to the paper, step by step\n\n";
-  s += "_binpick " + one_line(provenance.version) + ", commit " + one_line(provenance.git_commit) + "_  \n";
-  s += "_command: " + code_span(provenance.command) + "_\n\n";
+  std::string s = markdown_heading("# binpick: the gap to the paper, step by step", provenance);
   s += "Each row changes one thing from the row above, on the same scenes and seeds (each repeat of an "
        "experiment is one scene, the same for every method). alpha and beta: mean ± 95% CI over the runs of "
        "the table's experiments. Change: the paired difference from the last measured row above over the runs both have "
        "(same experiment and repeat), mean ± 95% CI; from the paper, the difference of the means. Runs that "
        "ended in a simulation error are left out.\n";
-  for (const auto& [table, arrangement, paper_alpha_text] :
-       std::vector<std::tuple<std::string, std::string, std::string>>{{"I", "clutter", "88.18"},
-                                                                      {"II", "separated", "95.55"}}) {
+  for (const auto& [table, arrangement] :
+       std::vector<std::pair<std::string, std::string>>{{"I", "clutter"}, {"II", "separated"}}) {
     // (planner) -> (experiment, repeat) -> metrics
     std::map<std::string, std::map<std::pair<std::string, int>, RunMetrics>> by;
     std::vector<double> paper_alpha, paper_beta;
@@ -707,9 +709,7 @@ std::string isolation_markdown(const ReportProvenance& provenance, const std::ve
       if (oracle.attempts > 0 && oracle.successes < target * oracle.attempts) below.push_back(name);
     }
   }
-  std::string s = "# binpick: every object alone\n\n";
-  s += "_binpick " + one_line(provenance.version) + ", commit " + one_line(provenance.git_commit) + "_  \n";
-  s += "_command: " + code_span(provenance.command) + "_\n\n";
+  std::string s = markdown_heading("# binpick: every object alone", provenance);
   s += "Each object alone on the table and alone in the bin, dropped in random orientations so that it rests "
        "in a random pose (one scene per pose, the same scenes for every method); one attempt per pose. "
        "Successes/attempts per environment, and the share over both. The oracle plans from the true scene "
@@ -723,9 +723,7 @@ std::string isolation_markdown(const ReportProvenance& provenance, const std::ve
 }
 
 std::string tables_markdown(const ReportProvenance& provenance, const std::vector<ExperimentSummaryInput>& experiments) {
-  std::string s = "# binpick results: the tables of Pharswan et al.\n\n";
-  s += "_binpick " + one_line(provenance.version) + ", commit " + one_line(provenance.git_commit) + "_  \n";
-  s += "_command: " + code_span(provenance.command) + "_\n\n";
+  std::string s = markdown_heading("# binpick results: the tables of Pharswan et al.", provenance);
   s += "<!-- configuration: " + html_comment_safe(compact(provenance.configuration)) + " -->\n\n";
   s += "## Table I — cluttered environment\n\n";
   s += paper_table(experiments, "I", "88.18% (alpha) and 88.292% (beta)");

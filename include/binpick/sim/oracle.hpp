@@ -57,7 +57,9 @@ class OraclePlanner final : public trial::GraspPlanner {
   /// Reads the cell's geometry once; `cell` must outlive the planner.
   explicit OraclePlanner(const TrialCell& cell, const OracleConfig& config = {});
   /// The grasps, highest object first (at most config.top_n, one per
-  /// object); the finger depth is at most config.gripper.max_finger_depth_m.
+  /// object; score = the object's top height [m]), then those of objects
+  /// blocked by a neighbour; the finger depth is at most
+  /// config.gripper.max_finger_depth_m.
   /// kNothingAboveBackground when no object is in the task-space,
   /// kEverythingFiltered when no object has a free grasp. `frame` is used
   /// only to place the grasps in the image. Deterministic; `seed` unused.
