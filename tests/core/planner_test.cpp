@@ -50,9 +50,16 @@ TEST_P(IsolatedBox, ClosesAcrossTheShortSideAtTheCentre) {
   EXPECT_NEAR(g.approach_world.z(), -1.0, 1e-9);
   EXPECT_NEAR(g.opening_m, 30.0 * g.gdi.z_centre_m / 525.0, 1e-9);
   EXPECT_GT(g.finger_depth_m, 0.02);
-  // Eq. 2 takes the largest of 64 deviations: with noise it reads high by
-  // about 2.5 sigma.
-  EXPECT_NEAR(g.score, 0.03 + 2.5 * noise, 0.004 + 2.0 * noise);
+  // Eq. 2 as printed takes the largest of 64 deviations: with noise it
+  // reads high by about 2.5 sigma. The default score (the text's share of
+  // positive deviations) finds every finger sample free beside the box.
+  EXPECT_NEAR(g.gdi.max_deviation_m, 0.03 + 2.5 * noise, 0.004 + 2.0 * noise);
+  EXPECT_EQ(config.gdi.score, GdiScore::kFreeFraction);
+  EXPECT_DOUBLE_EQ(g.score, 1.0);
+  config.gdi.score = GdiScore::kMaxDeviation;
+  const PlanResult printed = plan(config, input_of(box_scene(yaw), noise), 0);
+  ASSERT_TRUE(printed.ok()) << printed.reason;
+  EXPECT_NEAR(printed.grasps.front().score, 0.03 + 2.5 * noise, 0.004 + 2.0 * noise);
 }
 
 INSTANTIATE_TEST_SUITE_P(Yaws, IsolatedBox,

@@ -7,9 +7,9 @@
 // depth at sample i (depth grows away from the camera, so Z_i - Z_c > 0 means
 // free space below the palm's level for a finger):
 //
-//   max_deviation (paper, eq. 2): GDI = max_i (Z_i - Z_c)            [m]
-//   free_fraction (paper's text): GDI = share of samples with
-//                                 Z_i - Z_c > insertion_depth_m      [0, 1]
+//   max_deviation (paper, eq. 2 as printed): GDI = max_i (Z_i - Z_c)  [m]
+//   free_fraction (the paper's text, the default): GDI = share of samples
+//                                 with Z_i - Z_c > insertion_depth_m  [0, 1]
 //
 // Samples without valid depth are skipped (on a Kinect they are mostly
 // projector shadows beside edges). Z_c is the median of the valid depths in a
@@ -30,7 +30,11 @@ enum class GdiScore { kMaxDeviation, kFreeFraction };
 const char* to_string(GdiScore score);
 
 struct GdiConfig {
-  GdiScore score = GdiScore::kMaxDeviation;
+  /// The default reads equation 2 as the text describes it: in binpick's
+  /// trials (results/gap.md, 10 repeats) it picked 68 % in clutter and 65 %
+  /// separated where the printed maximum picked 31 % and 48 % on the same
+  /// scenes (README: The method).
+  GdiScore score = GdiScore::kFreeFraction;
   int samples_along = 4;             ///< grid points per finger region along the closing axis, [1, 64]
   int samples_across = 8;            ///< grid points per finger region across it, [1, 64]
   double insertion_depth_m = 0.015;  ///< free_fraction: deviation that counts as free [m], [0, 0.5]
