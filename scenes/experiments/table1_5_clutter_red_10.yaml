@@ -15,7 +15,7 @@ pool:
   # Objects an 85 mm two-finger gripper can hold from above in their
   # resting pose with 5 mm to spare on each side (middle dimension at most
   # 75 mm) and that stand above the paper's 25 mm depth margin (smallest
-  # dimension at least 25 mm): 17 of the 50. README: "Which objects the
+  # dimension at least 25 mm): 16 of the 50. README: "Which objects the
   # experiments use".
   max_middle_dimension_m: 0.075
   min_smallest_dimension_m: 0.025

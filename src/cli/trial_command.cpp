@@ -84,7 +84,6 @@ std::string picture_name(const trial::RunJob& job) {
   return "pictures/" + job.experiment->name + "__" + job.planner.name + ".png";
 }
 
-// Runs the experiments and writes every results file together.
 // The isolation table's experiments: each object alone on the table and in
 // the bin, dropped in `poses` random resting poses (one scene each, a
 // clutter drop of one object), one attempt each by the oracle and both GDI
@@ -148,6 +147,9 @@ std::set<std::string> pool_of(const std::vector<trial::Experiment>& experiments,
 
 constexpr double kOracleTarget = 0.97;  // issue 10: the oracle alone on every pool object
 
+// Runs the experiments, and the isolation table's after them (`pool`: which
+// of its objects the experiments draw), and writes every results file
+// together.
 int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions& o, const std::string& command,
                   const std::string& who, const objects::Catalog& catalog,
                   std::vector<trial::RunRecord>* records = nullptr,

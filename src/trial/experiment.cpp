@@ -295,18 +295,6 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
         if (job.planner.noise_free) cell_config.noise.model = synth::NoiseModel::kNone;
         std::unique_ptr<sim::TrialCell> cell = sim::generate_scene(e.scene, catalog, job.scene_seed, cell_config);
         if (options.on_cell) options.on_cell(job, *cell);
-        trial::Cell c = cell->cell();
-        std::unique_ptr<sim::OraclePlanner> oracle;
-        if (job.planner.oracle) {
-          sim::OracleConfig oc;
-          const AttemptConfig attempt = job.planner.configure(e.attempt);
-          oc.open_fully = attempt.open_fully;
-          oc.opening_margin_m = attempt.opening_margin_m;
-          oc.floor_clearance_m = attempt.floor_clearance_m;
-          oc.min_finger_depth_m = attempt.min_finger_depth_m;
-          oracle = std::make_unique<sim::OraclePlanner>(*cell, oc);
-          c.planner = oracle.get();
-        }
         RunConfig rc;
         rc.plan = job.planner.configure(e.plan);
         rc.method = job.planner.name;
@@ -314,6 +302,18 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
         rc.attempt = job.planner.configure(e.attempt);
         rc.limits = e.limits;
         rc.seed = job.run_seed;
+        trial::Cell c = cell->cell();
+        std::unique_ptr<sim::OraclePlanner> oracle;
+        if (job.planner.oracle) {
+          // The oracle checks the fingers where this attempt will put them.
+          sim::OracleConfig oc;
+          oc.open_fully = rc.attempt.open_fully;
+          oc.opening_margin_m = rc.attempt.opening_margin_m;
+          oc.floor_clearance_m = rc.attempt.floor_clearance_m;
+          oc.min_finger_depth_m = rc.attempt.min_finger_depth_m;
+          oracle = std::make_unique<sim::OraclePlanner>(*cell, oc);
+          c.planner = oracle.get();
+        }
         const int expected = e.scene.objects + 1;
         auto on_attempt = [&](const AttemptRecord& a) {
           if (!options.progress) return;
