@@ -18,7 +18,7 @@
 #include "binpick/io/error.hpp"
 #include "binpick/io/results_io.hpp"
 #include "binpick/sim/cell.hpp"
-#include "binpick/trial/experiment.hpp"
+#include "binpick/bench/experiment.hpp"
 #include "binpick/version.hpp"
 #include "cli/commands.hpp"
 
@@ -80,7 +80,7 @@ class VideoRecorder {
   bool finished_ = false;
 };
 
-std::string picture_name(const trial::RunJob& job) {
+std::string picture_name(const bench::RunJob& job) {
   return "pictures/" + job.experiment->name + "__" + job.planner.name + ".png";
 }
 
@@ -88,12 +88,12 @@ std::string picture_name(const trial::RunJob& job) {
 // the bin, dropped in `poses` random resting poses (one scene each, a
 // clutter drop of one object), one attempt each by the oracle and both GDI
 // readings.
-std::vector<trial::Experiment> isolation_experiments(const std::vector<std::string>& names, int poses,
+std::vector<bench::Experiment> isolation_experiments(const std::vector<std::string>& names, int poses,
                                                      std::uint64_t seed) {
-  std::vector<trial::Experiment> out;
+  std::vector<bench::Experiment> out;
   for (const auto& name : names) {
     for (const std::string env : {"table", "bin"}) {
-      trial::Experiment e;
+      bench::Experiment e;
       e.name = "alone_" + name + "_" + env;
       e.title = name + " alone, " + env;
       e.label = "Alone(" + env + ")";
@@ -114,14 +114,14 @@ std::vector<trial::Experiment> isolation_experiments(const std::vector<std::stri
   return out;
 }
 
-int isolation_runs(const std::vector<trial::Experiment>& isolation) {
+int isolation_runs(const std::vector<bench::Experiment>& isolation) {
   int n = 0;
   for (const auto& e : isolation) n += e.repeats * static_cast<int>(e.planners.size());
   return n;
 }
 
 // What the isolation runs are, for objects.md.
-std::vector<trial::IsolationInput> isolation_inputs(const std::vector<trial::Experiment>& isolation,
+std::vector<trial::IsolationInput> isolation_inputs(const std::vector<bench::Experiment>& isolation,
                                                     const std::vector<trial::RunRecord>& runs,
                                                     const std::set<std::string>& pool) {
   std::vector<trial::IsolationInput> out;
@@ -138,7 +138,7 @@ std::vector<trial::IsolationInput> isolation_inputs(const std::vector<trial::Exp
 }
 
 // The objects the experiments draw.
-std::set<std::string> pool_of(const std::vector<trial::Experiment>& experiments, const objects::Catalog& catalog) {
+std::set<std::string> pool_of(const std::vector<bench::Experiment>& experiments, const objects::Catalog& catalog) {
   std::set<std::string> names;
   for (const auto& e : experiments)
     for (const auto* entry : sim::resolve_pool(e.scene, catalog)) names.insert(entry->name);
@@ -150,10 +150,10 @@ constexpr double kOracleTarget = 0.97;  // issue 10: the oracle alone on every p
 // Runs the experiments, and the isolation table's after them (`pool`: which
 // of its objects the experiments draw), and writes every results file
 // together.
-int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions& o, const std::string& command,
+int run_and_write(std::vector<bench::Experiment> experiments, const TrialOptions& o, const std::string& command,
                   const std::string& who, const objects::Catalog& catalog,
                   std::vector<trial::RunRecord>* records = nullptr,
-                  std::vector<trial::Experiment> isolation = {}, const std::set<std::string>& pool = {}) {
+                  std::vector<bench::Experiment> isolation = {}, const std::set<std::string>& pool = {}) {
   if (o.no_sleep) {
     for (auto& e : experiments) e.sleep.enabled = false;
     for (auto& e : isolation) e.sleep.enabled = false;
@@ -164,21 +164,21 @@ int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions
       if (!catalog.find(name))
         throw io::InputError(e.source.empty() ? e.name : e.source,
                              "pool: no object '" + name + "' in the catalogue " + catalog.folder);
-  std::vector<trial::Experiment> all = experiments;
+  std::vector<bench::Experiment> all = experiments;
   all.insert(all.end(), isolation.begin(), isolation.end());
-  const std::vector<trial::RunJob> jobs = trial::make_jobs(all);
+  const std::vector<bench::RunJob> jobs = bench::make_jobs(all);
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   spdlog::info("{}: {} experiment(s), {} run(s), {} thread(s), results to {}", who, experiments.size(), jobs.size(),
                threads, o.out);
-  trial::Progress progress(trial::expected_attempts(jobs), who, stderr, -1, spdlog::get_level() > spdlog::level::info);
+  trial::Progress progress(bench::expected_attempts(jobs), who, stderr, -1, spdlog::get_level() > spdlog::level::info);
 
   std::mutex mutex;
   io::OutputSet out;
   std::unique_ptr<VideoRecorder> video;
-  trial::RunnerOptions ro;
+  bench::RunnerOptions ro;
   ro.threads = threads;
   ro.progress = &progress;
-  ro.on_cell = [&](const trial::RunJob& job, sim::TrialCell& cell) {
+  ro.on_cell = [&](const bench::RunJob& job, sim::TrialCell& cell) {
     if (job.repeat != 0 || job.planner != job.experiment->planners.front()) return;
     if (job.experiment->name.rfind("alone_", 0) == 0 && !isolation.empty()) return;  // no pictures of each object
     cv::Mat3b scene = cell.render_rgb("overview");
@@ -192,7 +192,7 @@ int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions
     out.add("pictures/" + job.experiment->name + "__scene.png", std::move(png));
     if (!o.video.empty() && !video) video = std::make_unique<VideoRecorder>(o.video, cell);
   };
-  ro.on_first_plan = [&](const trial::RunJob& job, const trial::DepthFrame& frame, const PlanResult& result) {
+  ro.on_first_plan = [&](const bench::RunJob& job, const trial::DepthFrame& frame, const PlanResult& result) {
     if (job.planner.oracle) return;  // no stages to draw
     if (job.experiment->name.rfind("alone_", 0) == 0 && !isolation.empty()) return;
     const PlanConfig config = job.planner.configure(job.experiment->plan);
@@ -202,7 +202,7 @@ int run_and_write(std::vector<trial::Experiment> experiments, const TrialOptions
     out.add(picture_name(job), std::move(png));
   };
   if (!o.video.empty()) ro.threads = 1;  // the recorder follows the first run's cell
-  std::vector<trial::RunRecord> runs = trial::run_jobs(jobs, catalog, ro);
+  std::vector<trial::RunRecord> runs = bench::run_jobs(jobs, catalog, ro);
   progress.finish();
   // The isolation runs come last.
   const std::vector<trial::RunRecord> alone(runs.begin() + static_cast<std::ptrdiff_t>(runs.size() - isolation_runs(isolation)),
@@ -322,7 +322,7 @@ int guarded(const std::string& who, const std::function<int()>& body) {
 
 int run_trial(const TrialOptions& o, const std::string& command) {
   return guarded("binpick trial", [&] {
-    trial::Experiment e = trial::read_experiment(trial::experiment_path(o.experiment));
+    bench::Experiment e = bench::read_experiment(bench::experiment_path(o.experiment));
     if (!o.planner.empty()) e.planners = {*trial::method_from_string(o.planner)};
     if (o.seed >= 0) e.seed = static_cast<std::uint64_t>(o.seed);
     if (o.repeats > 0) e.repeats = o.repeats;
@@ -334,10 +334,10 @@ int run_trial(const TrialOptions& o, const std::string& command) {
 
 int run_reproduce(const TrialOptions& o, const std::string& command) {
   return guarded("binpick reproduce", [&] {
-    std::vector<trial::Experiment> experiments;
-    for (const std::string& name : trial::experiment_names()) {
-      trial::Experiment e = trial::read_experiment(trial::experiment_path(name));
-      if (o.quick) e = trial::quick(e);
+    std::vector<bench::Experiment> experiments;
+    for (const std::string& name : bench::experiment_names()) {
+      bench::Experiment e = bench::read_experiment(bench::experiment_path(name));
+      if (o.quick) e = bench::quick(e);
       if (o.repeats > 0) e.repeats = o.repeats;
       experiments.push_back(e);
     }
@@ -375,9 +375,9 @@ int run_try(const TrialOptions& o, const std::string& command) {
       merged.objects.push_back(moved);
       catalog = merged;
     }
-    std::vector<trial::Experiment> experiments;
+    std::vector<bench::Experiment> experiments;
     for (const std::string env : {"table", "bin"}) {
-      trial::Experiment e;
+      bench::Experiment e;
       e.name = "try_" + o.object + "_alone_" + env;
       e.title = o.object + " alone, " + env;
       e.label = "Alone(" + env + ")";
@@ -392,7 +392,7 @@ int run_try(const TrialOptions& o, const std::string& command) {
       e.planners = {trial::method_for(PlannerKind::kGdi), *trial::method_from_string("oracle")};
       experiments.push_back(e);
     }
-    trial::Experiment c;
+    bench::Experiment c;
     c.name = "try_" + o.object + "_clutter_bin";
     c.title = o.object + " in clutter in the bin";
     c.label = "Clutter(Red)";
@@ -459,9 +459,9 @@ int run_isolation(const TrialOptions& o, const std::vector<std::string>& request
     for (const auto& n : names)
       if (!catalog.find(n)) throw io::InputError(catalog.folder, "no object '" + n + "'");
     // Which of them the paper's experiments draw.
-    std::vector<trial::Experiment> experiments;
-    for (const std::string& name : trial::experiment_names())
-      experiments.push_back(trial::read_experiment(trial::experiment_path(name)));
+    std::vector<bench::Experiment> experiments;
+    for (const std::string& name : bench::experiment_names())
+      experiments.push_back(bench::read_experiment(bench::experiment_path(name)));
     const std::set<std::string> pool = o.catalog.empty() ? pool_of(experiments, catalog) : std::set<std::string>{};
     TrialOptions opts = o;
     if (opts.out.empty()) opts.out = "results/isolation";

@@ -5,7 +5,7 @@
 #include "binpick/objects/catalog.hpp"
 #include "binpick/sim/cell.hpp"
 #include "binpick/sim/trial_cell.hpp"
-#include "binpick/trial/experiment.hpp"
+#include "binpick/bench/experiment.hpp"
 
 namespace binpick {
 namespace {
@@ -19,8 +19,8 @@ const objects::Catalog& catalog() {
 // in the README).
 const std::vector<std::string> kEasy = {"soap_bar", "baseball", "deodorant_stick", "dry_erase_eraser", "flashlight"};
 
-trial::Experiment separated_three() {
-  trial::Experiment e;
+bench::Experiment separated_three() {
+  bench::Experiment e;
   e.name = "test_separated_3";
   e.scene.environment = "table";
   e.scene.arrangement = sim::Arrangement::kSeparated;
@@ -155,10 +155,10 @@ TEST(SceneGeneration, PicturesAndDepthFramesDoNotChangeTheRun) {
 }
 
 TEST(TrialRun, ThreeSeparatedObjectsAreCleared) {
-  const trial::Experiment e = separated_three();
-  const auto jobs = trial::make_jobs({e});
+  const bench::Experiment e = separated_three();
+  const auto jobs = bench::make_jobs({e});
   ASSERT_EQ(jobs.size(), 1u);
-  const auto runs = trial::run_jobs(jobs, catalog(), {});
+  const auto runs = bench::run_jobs(jobs, catalog(), {});
   ASSERT_EQ(runs.size(), 1u);
   const trial::RunRecord& run = runs[0];
   ASSERT_EQ(run.end, trial::RunEnd::kCleared) << run.error;
@@ -175,52 +175,52 @@ TEST(TrialRun, ThreeSeparatedObjectsAreCleared) {
 }
 
 TEST(TrialRun, ThreeSeparatedObjectsAreClearedWithoutSleepToo) {
-  trial::Experiment e = separated_three();
+  bench::Experiment e = separated_three();
   e.sleep.enabled = false;
-  const auto runs = trial::run_jobs(trial::make_jobs({e}), catalog(), {});
+  const auto runs = bench::run_jobs(bench::make_jobs({e}), catalog(), {});
   ASSERT_EQ(runs.size(), 1u);
   EXPECT_EQ(runs[0].end, trial::RunEnd::kCleared) << runs[0].error;
 }
 
 TEST(TrialRun, TheSameSeedGivesTheSameAttemptLogAlsoOnThreads) {
-  trial::Experiment e = separated_three();
+  bench::Experiment e = separated_three();
   e.scene.objects = 2;
   e.planners = {trial::method_for(PlannerKind::kGdi), trial::method_for(PlannerKind::kCentroid)};
-  const auto jobs = trial::make_jobs({e});
+  const auto jobs = bench::make_jobs({e});
   ASSERT_EQ(jobs.size(), 2u);
-  trial::RunnerOptions one, two;
+  bench::RunnerOptions one, two;
   two.threads = 2;
-  const std::string a = trial::attempts_fingerprint(trial::run_jobs(jobs, catalog(), one));
-  const std::string b = trial::attempts_fingerprint(trial::run_jobs(jobs, catalog(), two));
+  const std::string a = trial::attempts_fingerprint(bench::run_jobs(jobs, catalog(), one));
+  const std::string b = trial::attempts_fingerprint(bench::run_jobs(jobs, catalog(), two));
   EXPECT_EQ(a, b);
   EXPECT_GT(a.size(), 200u);  // attempts were made
   e.seed = 12;
-  const auto other = trial::make_jobs({e});
-  EXPECT_NE(trial::attempts_fingerprint(trial::run_jobs(other, catalog(), one)), a);
+  const auto other = bench::make_jobs({e});
+  EXPECT_NE(trial::attempts_fingerprint(bench::run_jobs(other, catalog(), one)), a);
 }
 
 TEST(TrialRun, APlannersRunsDoNotDependOnPicturesOrOtherPlanners) {
   // `binpick trial --planner gdi` must give the runs `binpick reproduce` does,
   // though reproduce draws the scene of every experiment's first run and runs
   // other planners first.
-  trial::Experiment e = separated_three();
+  bench::Experiment e = separated_three();
   e.scene.environment = "bin";
   e.scene.arrangement = sim::Arrangement::kClutter;
   e.scene.objects = 4;
   e.sleep.enabled = false;  // the pile's contacts stay in the solver: the warm start matters
   e.planners = {trial::method_for(PlannerKind::kGdi)};
-  trial::RunnerOptions alone;
+  bench::RunnerOptions alone;
   alone.threads = 1;
-  const std::string a = trial::attempts_fingerprint(trial::run_jobs(trial::make_jobs({e}), catalog(), alone));
+  const std::string a = trial::attempts_fingerprint(bench::run_jobs(bench::make_jobs({e}), catalog(), alone));
   e.planners = {trial::method_for(PlannerKind::kCentroid), trial::method_for(PlannerKind::kGdi)};
-  trial::RunnerOptions pictures = alone;
+  bench::RunnerOptions pictures = alone;
   int drawn = 0;
-  pictures.on_cell = [&](const trial::RunJob& job, sim::TrialCell& cell) {
+  pictures.on_cell = [&](const bench::RunJob& job, sim::TrialCell& cell) {
     if (job.planner.name != "gdi") return;
     cell.render_rgb("overview");  // as the scene picture does
     ++drawn;
   };
-  const auto both = trial::run_jobs(trial::make_jobs({e}), catalog(), pictures);
+  const auto both = bench::run_jobs(bench::make_jobs({e}), catalog(), pictures);
   ASSERT_EQ(both.size(), 2u);
   EXPECT_EQ(drawn, 1);
   EXPECT_EQ(trial::attempts_fingerprint({both[1]}), a);

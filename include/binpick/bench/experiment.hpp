@@ -1,5 +1,7 @@
 // Experiments: one YAML file each under scenes/experiments/, run as
-// clear-the-bin runs in the simulated cell, on every core.
+// clear-the-bin runs in the simulated cell, on every core. binpick::bench
+// composes the trial loop (binpick::trial, which knows no simulator) with
+// the simulated cell (binpick::sim).
 //
 //   name: table1_1_clutter_red_11        # [a-z0-9_]+, the file's stem
 //   title: "Table I row 1: clutter in the red bin, 11 objects"
@@ -37,7 +39,7 @@
 #include "binpick/trial/report.hpp"
 #include "binpick/trial/run.hpp"
 
-namespace binpick::trial {
+namespace binpick::bench {
 
 struct Experiment {
   std::string name;
@@ -45,14 +47,14 @@ struct Experiment {
   std::string table = "extra";
   std::string label;
   sim::SceneGenConfig scene;
-  std::vector<Method> planners{method_for(PlannerKind::kGdi)};
+  std::vector<trial::Method> planners{trial::method_for(PlannerKind::kGdi)};
   int repeats = 1;
   std::uint64_t seed = 0;
-  std::optional<PaperRow> paper;
+  std::optional<trial::PaperRow> paper;
   PlanConfig plan;
-  KPolicy k;
-  AttemptConfig attempt;
-  RunLimits limits;
+  trial::KPolicy k;
+  trial::AttemptConfig attempt;
+  trial::RunLimits limits;
   sim::SleepConfig sleep;  ///< objects at rest leave the physics until touched
   std::string source;  ///< the file it came from
   void validate() const;
@@ -73,7 +75,7 @@ Experiment quick(Experiment e, int objects = 3);
 /// One run to do: an experiment, a method, a repeat.
 struct RunJob {
   std::shared_ptr<const Experiment> experiment;  ///< shared by the experiment's jobs
-  Method planner = method_for(PlannerKind::kGdi);
+  trial::Method planner = trial::method_for(PlannerKind::kGdi);
   int repeat = 0;
   std::uint64_t scene_seed = 0;  ///< the same for every planner of a repeat
   std::uint64_t run_seed = 0;
@@ -82,10 +84,10 @@ std::vector<RunJob> make_jobs(const std::vector<Experiment>& experiments);
 
 struct RunnerOptions {
   int threads = 1;                 ///< simulations at once, one per thread; 0: every core
-  Progress* progress = nullptr;    ///< advanced once per attempt
+  trial::Progress* progress = nullptr;    ///< advanced once per attempt
   /// Called (from the job's thread) with the first attempt's frame and plan
   /// of repeat 0 of each experiment and planner: the stage pictures.
-  std::function<void(const RunJob&, const DepthFrame&, const PlanResult&)> on_first_plan;
+  std::function<void(const RunJob&, const trial::DepthFrame&, const PlanResult&)> on_first_plan;
   /// Called from the job's thread once the scene is made, before the first
   /// attempt (e.g. to attach a video recorder).
   std::function<void(const RunJob&, sim::TrialCell&)> on_cell;
@@ -95,10 +97,10 @@ struct RunnerOptions {
 /// count, and equal a single-threaded run's (timings aside). A scene that
 /// cannot be made, or a simulation failure, ends that run with RunEnd::kError
 /// and its message; the other runs go on.
-std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::Catalog& catalog,
+std::vector<trial::RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::Catalog& catalog,
                                 const RunnerOptions& options);
 
 /// The attempts expected for progress: objects + 1 per run.
 int expected_attempts(const std::vector<RunJob>& jobs);
 
-}  // namespace binpick::trial
+}  // namespace binpick::bench

@@ -1,4 +1,4 @@
-#include "binpick/trial/experiment.hpp"
+#include "binpick/bench/experiment.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -20,7 +20,9 @@
 #include "core/rng.hpp"
 #include "io/yaml_scalars.hpp"
 
-namespace binpick::trial {
+namespace binpick::bench {
+
+using namespace binpick::trial;  // the loop this runner drives
 namespace {
 
 namespace fs = std::filesystem;
@@ -349,4 +351,4 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
   return records;
 }
 
-}  // namespace binpick::trial
+}  // namespace binpick::bench
