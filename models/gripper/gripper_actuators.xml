@@ -1,9 +1,10 @@
 <!-- The gripper's defaults, coupling and drive: include at the top level of a
      scene that mounts models/gripper/gripper_body.xml.
      The drive is a position servo on the left finger (ctrl 0 = open, 0.0425 m
-     = closed) with a stiff gain and a force limit: commanded closed, it
-     squeezes with the force limit as grip force (2F-85: 20-235 N; default
-     100 N, binpick changes it per run). The right finger follows through a
+     = closed; a closing command aims 0.03 m past closed, so that the force
+     limit, not the gain, sets the squeeze) with a stiff gain and a force
+     limit of twice the grip force (it moves both fingers: each squeezes with
+     half of it; 2F-85: 20-235 N; default 100 N, binpick changes it per run). The right finger follows through a
      joint equality, so the fingers close symmetrically. Pads: friction 1.0
      with priority over the objects, condim 4 (torsional friction 0.01 m, about a
      2F-85 pad's rubber patch, resists the spin of a held object), stiff solref/solimp so that the pads do not sink. -->
@@ -28,7 +29,7 @@
     <exclude body1="gripper" body2="wrist_3_link"/>
   </contact>
   <actuator>
-    <general name="gripper" joint="finger_left" ctrllimited="true" ctrlrange="0 0.0425" forcelimited="true"
-             forcerange="-100 100" gaintype="fixed" biastype="affine" gainprm="20000" biasprm="0 -20000 -200"/>
+    <general name="gripper" joint="finger_left" ctrllimited="true" ctrlrange="0 0.0725" forcelimited="true"
+             forcerange="-200 200" gaintype="fixed" biastype="affine" gainprm="20000" biasprm="0 -20000 -200"/>
   </actuator>
 </mujoco>

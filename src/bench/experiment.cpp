@@ -17,6 +17,7 @@
 #include "binpick/io/error.hpp"
 #include "binpick/sim/cell.hpp"
 #include "binpick/sim/oracle.hpp"
+#include "binpick/sim/true_segmentation.hpp"
 #include "core/rng.hpp"
 #include "io/yaml_scalars.hpp"
 
@@ -315,6 +316,11 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
           oc.min_finger_depth_m = rc.attempt.min_finger_depth_m;
           oracle = std::make_unique<sim::OraclePlanner>(*cell, oc);
           c.planner = oracle.get();
+        }
+        std::unique_ptr<sim::TrueSegmentationPlanner> segmented;
+        if (job.planner.true_segmentation) {
+          segmented = std::make_unique<sim::TrueSegmentationPlanner>(*cell);
+          c.planner = segmented.get();
         }
         const int expected = e.scene.objects + 1;
         auto on_attempt = [&](const AttemptRecord& a) {

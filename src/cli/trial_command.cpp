@@ -86,7 +86,7 @@ std::string picture_name(const bench::RunJob& job) {
 
 // The isolation table's experiments: each object alone on the table and in
 // the bin, dropped in `poses` random resting poses (one scene each, a
-// clutter drop of one object), one attempt each by the oracle and both GDI
+// clutter drop of one object near the centre), one attempt each by the oracle and both GDI
 // readings.
 std::vector<bench::Experiment> isolation_experiments(const std::vector<std::string>& names, int poses,
                                                      std::uint64_t seed) {
@@ -99,6 +99,7 @@ std::vector<bench::Experiment> isolation_experiments(const std::vector<std::stri
       e.label = "Alone(" + env + ")";
       e.scene.environment = env;
       e.scene.arrangement = sim::Arrangement::kClutter;  // a random resting pose
+      e.scene.drop_spread = 0.25;  // near the centre: the object's poses, not the walls
       e.scene.objects = 1;
       e.scene.pool = {name};
       e.k.per_object = true;
@@ -193,7 +194,7 @@ int run_and_write(std::vector<bench::Experiment> experiments, const TrialOptions
     if (!o.video.empty() && !video) video = std::make_unique<VideoRecorder>(o.video, cell);
   };
   ro.on_first_plan = [&](const bench::RunJob& job, const trial::DepthFrame& frame, const PlanResult& result) {
-    if (job.planner.oracle) return;  // no stages to draw
+    if (job.planner.oracle || job.planner.true_segmentation) return;  // no stages 1-4 to draw
     if (job.experiment->name.rfind("alone_", 0) == 0 && !isolation.empty()) return;
     const PlanConfig config = job.planner.configure(job.experiment->plan);
     const StagePictures pictures = draw_stages(config, PlanInput{frame.depth, frame.camera, frame.roi}, result);

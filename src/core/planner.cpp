@@ -106,10 +106,51 @@ void rank_into(const PlanConfig& config, const PlanInput& input, std::vector<Ran
   }
 }
 
-void plan_gdi(const PlanConfig& config, const PlanInput& input, std::uint64_t seed, PlanResult& result) {
+// Stage 5: the GDI of each cluster's rectangle, closing across the axis. A
+// rectangle whose palm is not above the background (a centroid that fell
+// between two objects) is rejected like a level-1 pose, and so is one whose
+// opening l_v is wider at the palm depth than the gripper opens.
+void rank_proposals(const PlanConfig& config, const PlanInput& input, const std::vector<ClusterProposal>& proposals,
+                    PlanResult& result) {
   StageData& st = result.stages;
   StageCounts& counts = result.counts;
   const Intrinsics& K = input.camera.intrinsics;
+  std::vector<Ranked> ranked;
+  for (std::size_t i = 0; i < proposals.size(); ++i) {
+    const ClusterProposal& p = proposals[i];
+    GdiEvaluation e = evaluate_gdi(config.gdi, config.gripper, K, input.depth, p.centre, p.phi_rad + M_PI_2);
+    const bool above = e.valid && st.background.depth_at(p.centre.x, p.centre.y) - e.z_centre_m >
+                                      config.filter.depth_margin_m;
+    const bool fits = e.valid && pixels_to_metres(K, config.gripper.opening_px, e.z_centre_m) <=
+                                     config.gripper.max_opening_m;
+    st.candidates.push_back(e);
+    ++counts.candidates;
+    if (!above || !fits) {
+      ++counts.rejected_candidates;
+      continue;
+    }
+    ranked.push_back({e, e.score, p.support, static_cast<int>(i)});
+  }
+  rank_into(config, input, std::move(ranked), result);
+  const std::string summary = counts.sampled > 0 ? count_summary(counts)
+                                                 : std::to_string(counts.candidates) + " proposed, " +
+                                                       std::to_string(counts.rejected_candidates) + " rejected";
+  if (result.grasps.empty()) {
+    result.status = PlanStatus::kEverythingFiltered;
+    result.reason = "every cluster rectangle was rejected (no valid depth, not above the background, or wider than the gripper opens): " +
+                    summary;
+    return;
+  }
+  result.status = PlanStatus::kOk;
+  std::ostringstream s;
+  s << result.grasps.size() << " grasps, best " << to_string(config.gdi.score) << " "
+    << result.grasps.front().score << ": " << summary;
+  result.reason = s.str();
+}
+
+void plan_gdi(const PlanConfig& config, const PlanInput& input, std::uint64_t seed, PlanResult& result) {
+  StageData& st = result.stages;
+  StageCounts& counts = result.counts;
 
   // Stages 1 and 2.
   st.samples = sample_line_poses(config.sampling, config.gripper.opening_px, st.roi_mask,
@@ -139,39 +180,12 @@ void plan_gdi(const PlanConfig& config, const PlanInput& input, std::uint64_t se
   // Stage 4: one axis per cluster.
   st.axes = assign_axes(config.axis, st.samples, st.filter.survivors, st.clustering);
 
-  // Stage 5: the GDI of each cluster's rectangle, closing across the axis.
-  // A rectangle whose palm is not above the background (a centroid that fell
-  // between two objects) is rejected like a level-1 pose, and so is one
-  // whose opening l_v is wider at the palm depth than the gripper opens.
-  std::vector<Ranked> ranked;
-  for (const ClusterAxis& axis : st.axes) {
-    const cv::Point2d centre = st.clustering.centroids[axis.cluster];
-    GdiEvaluation e = evaluate_gdi(config.gdi, config.gripper, K, input.depth, centre,
-                                   axis.phi_rad + M_PI_2);
-    const bool above = e.valid && st.background.depth_at(centre.x, centre.y) - e.z_centre_m >
-                                      config.filter.depth_margin_m;
-    const bool fits = e.valid && pixels_to_metres(K, config.gripper.opening_px, e.z_centre_m) <=
-                                     config.gripper.max_opening_m;
-    st.candidates.push_back(e);
-    ++counts.candidates;
-    if (!above || !fits) {
-      ++counts.rejected_candidates;
-      continue;
-    }
-    ranked.push_back({e, e.score, st.clustering.sizes[axis.cluster], axis.cluster});
-  }
-  rank_into(config, input, std::move(ranked), result);
-  if (result.grasps.empty()) {
-    result.status = PlanStatus::kEverythingFiltered;
-    result.reason = "every cluster rectangle was rejected (no valid depth, not above the background, or wider than the gripper opens): " +
-                    count_summary(counts);
-    return;
-  }
-  result.status = PlanStatus::kOk;
-  std::ostringstream s;
-  s << result.grasps.size() << " grasps, best " << to_string(config.gdi.score) << " "
-    << result.grasps.front().score << ": " << count_summary(counts);
-  result.reason = s.str();
+  // Stage 5.
+  std::vector<ClusterProposal> proposals;
+  proposals.reserve(st.axes.size());
+  for (const ClusterAxis& axis : st.axes)
+    proposals.push_back({st.clustering.centroids[axis.cluster], axis.phi_rad, st.clustering.sizes[axis.cluster]});
+  rank_proposals(config, input, proposals, result);
 }
 
 void plan_baseline(const PlanConfig& config, const PlanInput& input, std::uint64_t seed,
@@ -225,14 +239,13 @@ void plan_baseline(const PlanConfig& config, const PlanInput& input, std::uint64
   result.reason = std::to_string(result.grasps.size()) + " " + to_string(config.planner) + " grasps";
 }
 
-}  // namespace
-
-PlanResult plan(const PlanConfig& config, const PlanInput& input, std::uint64_t seed) {
+// What every planner does first: the checks, the region of interest and the
+// background. False (with the result's status and reason) when the input
+// holds nothing to plan on.
+bool prepare(const PlanConfig& config, const PlanInput& input, std::uint64_t seed, PlanResult& result) {
   config.validate();
   check_input(input);
   const Intrinsics& K = input.camera.intrinsics;
-
-  PlanResult result;
   result.stages.roi_mask = make_roi_mask(input.roi, K.width, K.height);
   input.roi.validate_mask(result.stages.roi_mask);
 
@@ -240,7 +253,7 @@ PlanResult plan(const PlanConfig& config, const PlanInput& input, std::uint64_t 
   if (!problem.empty()) {
     result.status = PlanStatus::kInvalidInput;
     result.reason = "depth image: " + problem;
-    return result;
+    return false;
   }
   result.stages.background = estimate_background(config.background, input.depth,
                                                  result.stages.roi_mask,
@@ -248,13 +261,34 @@ PlanResult plan(const PlanConfig& config, const PlanInput& input, std::uint64_t 
   if (!result.stages.background.valid) {
     result.status = PlanStatus::kInvalidInput;
     result.reason = "no valid depth inside the region of interest";
-    return result;
+    return false;
   }
+  return true;
+}
+
+}  // namespace
+
+PlanResult plan(const PlanConfig& config, const PlanInput& input, std::uint64_t seed) {
+  PlanResult result;
+  if (!prepare(config, input, seed, result)) return result;
   if (config.planner == PlannerKind::kGdi) {
     plan_gdi(config, input, seed, result);
   } else {
     plan_baseline(config, input, seed, result);
   }
+  return result;
+}
+
+PlanResult rank_clusters(const PlanConfig& config, const PlanInput& input, const std::vector<ClusterProposal>& clusters,
+                         std::uint64_t seed) {
+  PlanResult result;
+  if (!prepare(config, input, seed, result)) return result;
+  if (clusters.empty()) {
+    result.status = PlanStatus::kNothingAboveBackground;
+    result.reason = "no cluster proposed";
+    return result;
+  }
+  rank_proposals(config, input, clusters, result);
   return result;
 }
 

@@ -26,6 +26,7 @@ Eigen::Isometry3d pose(const mjtNum* pos, const mjtNum* mat) {
 }
 
 constexpr double kFingerStroke_m = 0.0425;  // per finger: the 85 mm opening
+constexpr double kCloseOverdrive_m = 0.03;  // a closing command's target past closed (the actuator's ctrlrange allows it)
 constexpr double kMinGripForce_n = 20.0;   // 2F-85 datasheet range
 constexpr double kMaxGripForce_n = 235.0;
 
@@ -141,11 +142,20 @@ void SimArm::command_gripper(double opening_m, double force_n) {
   if (!(force_n >= kMinGripForce_n && force_n <= kMaxGripForce_n)) {
     throw std::invalid_argument("grip force must be in [20, 235] N (2F-85 class), got " + std::to_string(force_n));
   }
-  const double per_finger = std::clamp(kFingerStroke_m - 0.5 * opening_m, 0.0, kFingerStroke_m);
+  // Closed (opening 0) aims each finger kCloseOverdrive_m past the other's
+  // pad: held by an object of any width, the position error is then large
+  // enough that the servo's force is at its limit, as a 2F-85 squeezes with
+  // its set force whatever it holds (at kp 20000 N/m, 0.02 m of error is
+  // 400 N; without the overdrive a 50 mm box got 175 N of a 200 N setting).
+  const double per_finger = opening_m <= 0.0 ? kFingerStroke_m + kCloseOverdrive_m
+                                             : std::clamp(kFingerStroke_m - 0.5 * opening_m, 0.0, kFingerStroke_m);
   d_->ctrl[gripper_actuator_] = per_finger;
-  // The force limit is the grip force (MuJoCo reads it every step).
-  m_->actuator_forcerange[2 * gripper_actuator_] = -force_n;
-  m_->actuator_forcerange[2 * gripper_actuator_ + 1] = force_n;
+  // The force limit sets the grip force (MuJoCo reads it every step). The
+  // drive moves both fingers (the right one through the joint equality), so
+  // by virtual work a drive force F squeezes the object with F / 2 from each
+  // side: the 2F-85's grip force is the squeeze, so the drive gets twice it.
+  m_->actuator_forcerange[2 * gripper_actuator_] = -2.0 * force_n;
+  m_->actuator_forcerange[2 * gripper_actuator_ + 1] = 2.0 * force_n;
 }
 
 double SimArm::gripper_opening() const {

@@ -247,6 +247,9 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
   const double reach = std::hypot(config_.finger_outer_m, config_.finger_half_width_m) +
                        std::max(config_.coupling_radius_m, std::hypot(config_.palm_half_x_m, config_.palm_half_y_m)) + g;
 
+  // The fingertips go at most this far below an object's top.
+  const double deepest = std::max(config_.min_finger_depth_m, config.gripper.max_finger_depth_m);
+
   // A grasp of the target across a closing direction, with what blocks it.
   struct Try {
     Grasp grasp;
@@ -285,7 +288,6 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
     // the object's middle rather than under a round object's equator; within
     // the fingers' reach below the top and never nearer the floor than the
     // attempt allows.
-    const double deepest = std::max(config_.min_finger_depth_m, config.gripper.max_finger_depth_m);
     const double tcp_z = std::max(std::clamp(d->xipos[3 * b + 2] + config_.tip_below_tcp_m, top - deepest,
                                              top - config_.min_finger_depth_m),
                                   ws.floor_z_m + config_.floor_clearance_m);
@@ -345,18 +347,38 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
 
   std::vector<Grasp> fallback;  // the narrowest grasp of each blocked object
   for (const Target& t : targets) {
-    const auto& pts = object_points[static_cast<std::size_t>(t.index)];
+    // What must pass between the open fingers is the object above the
+    // fingertips, not all of it (a tilted box is wider at its foot): its
+    // parts' footprints above the lowest the tips go. Where the object's top
+    // between the fingers is lower than its top, the tips go lower, and the
+    // footprint check in try_grasp sees what meets the fingers there.
+    const double clip_z = std::max(t.top - deepest, ws.floor_z_m + config_.floor_clearance_m) - config_.tip_below_tcp_m;
+    std::vector<Vec2> pts;
+    for (std::size_t k = 0; k < shapes_.size(); ++k) {
+      if (shapes_[k].object != t.index) continue;
+      const std::vector<Vec2> f = footprint_above(world[k], clip_z);
+      pts.insert(pts.end(), f.begin(), f.end());
+    }
     // The closing directions the stroke can hold, narrowest extent first.
     struct Candidate {
       double span, angle, mid;
     };
+    // Directions: config_.angles over half a turn, and across each edge of
+    // the footprint's hull, where the narrowest extent of a convex outline
+    // lies (a 220 x 70 mm pack is 79.5 mm across 2.5 degrees off its edge).
+    std::vector<double> angles;
+    for (int k = 0; k < config_.angles; ++k) angles.push_back(M_PI * k / config_.angles);
+    const std::vector<Vec2> hull = hull_2d(pts);
+    for (std::size_t k = 0; hull.size() >= 3 && k < hull.size(); ++k) {
+      const Vec2 e = hull[(k + 1) % hull.size()] - hull[k];
+      if (e.norm() > 1e-4) angles.push_back(std::fmod(std::atan2(e.x(), -e.y()) + 2.0 * M_PI, M_PI));
+    }
     std::vector<Candidate> candidates;
-    for (int k = 0; k < config_.angles; ++k) {
-      const double a = M_PI * k / config_.angles;
+    for (const double a : angles) {
       const Vec2 u(std::cos(a), std::sin(a));
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;
       for (const auto& p : pts) {
-        const double s = u.dot(p.head<2>());
+        const double s = u.dot(p);
         lo = std::min(lo, s);
         hi = std::max(hi, s);
       }

@@ -160,7 +160,7 @@ void drop_clutter(TrialCell& cell, const std::vector<Footprint>& fp, const Eigen
     std::vector<std::size_t> next;
     for (std::size_t i : waiting) {
       const double r = fp[i].radius;
-      const Eigen::Vector2d inset = (half - Eigen::Vector2d::Constant(r)).cwiseMax(0.3 * half);
+      const Eigen::Vector2d inset = config.drop_spread * (half - Eigen::Vector2d::Constant(r)).cwiseMax(0.3 * half);
       bool placed = false;
       for (int tries = 0; tries < 20 && !placed; ++tries) {
         const Eigen::Vector2d c(kCentre.x() + rng.uniform(-inset.x(), inset.x()),
@@ -201,6 +201,7 @@ void SceneGenConfig::validate() const {
   detail::check_range("scene.settle_timeout_s", settle_timeout_s, 0.0, 60.0, true);
   detail::check_int_range("scene.max_redrops", max_redrops, 0, 20);
   detail::check_int_range("scene.max_tries", max_tries, 1, 100);
+  detail::check_range("scene.drop_spread", drop_spread, 0.0, 1.0, true);
   detail::check_range("scene.max_middle_dimension_m", max_middle_dimension_m, 0.0, 10.0);
   detail::check_range("scene.min_smallest_dimension_m", min_smallest_dimension_m, 0.0, 10.0);
 }

@@ -252,6 +252,18 @@ cv::Mat3b TrialCell::render_rgb(const std::string& camera) {
   return renderer_->render(model_.get(), view(), camera_id(model_.get(), camera), {false, true, false}).rgb;
 }
 
+cv::Mat1i TrialCell::object_segmentation() {
+  const cv::Mat1i bodies = renderer_->render(model_.get(), view(), camera_, {false, false, true}).segmentation;
+  std::vector<int> object_of_body(static_cast<std::size_t>(model_->nbody), -1);
+  for (std::size_t i = 0; i < object_bodies_.size(); ++i)
+    object_of_body[static_cast<std::size_t>(object_bodies_[i])] = static_cast<int>(i);
+  cv::Mat1i out(bodies.size(), -1);
+  for (int r = 0; r < bodies.rows; ++r)
+    for (int c = 0; c < bodies.cols; ++c)
+      if (bodies(r, c) >= 0) out(r, c) = object_of_body[static_cast<std::size_t>(bodies(r, c))];
+  return out;
+}
+
 trial::DepthFrame TrialCell::capture() {
   const Frame frame = renderer_->render(model_.get(), view(), camera_, {true, false, false});
   trial::DepthFrame out;

@@ -50,6 +50,13 @@ std::vector<Method> all_methods() {
   clean.noise_free = true;
   clean.description = "gdi_share on the rendered depth without the Kinect's noise (the same scenes)";
   out.push_back(clean);
+  Method segmented = clean;
+  segmented.name = "gdi_share_true_segmentation";
+  segmented.true_segmentation = true;
+  segmented.description =
+      "gdi_share_noise_free with stages 1-4 replaced by the true segmentation (a cluster per visible object, "
+      "its pixels' axis)";
+  out.push_back(segmented);
   Method oracle;
   oracle.name = "oracle";
   oracle.oracle = true;

@@ -261,13 +261,26 @@ struct PlannerRuns {
 MeanCi alpha_of(const PlannerRuns& r) { return r.ci([](const RunMetrics& m) { return m.alpha; }); }
 MeanCi beta_of(const PlannerRuns& r) { return r.ci([](const RunMetrics& m) { return m.beta; }); }
 
-const std::vector<std::string> kTable12Order = {"gdi",    "gdi_max",  "gdi_share",      "gdi_share_noise_free", "oracle",
-                                                "random", "centroid", "min_eigen_axis", "highest_point"};
+const std::vector<std::string> kTable12Order = {"gdi",
+                                                "gdi_max",
+                                                "gdi_share",
+                                                "gdi_share_noise_free",
+                                                "gdi_share_true_segmentation",
+                                                "oracle",
+                                                "random",
+                                                "centroid",
+                                                "min_eigen_axis",
+                                                "highest_point"};
 const std::vector<std::string> kBaselines = {"random", "centroid", "min_eigen_axis", "highest_point"};
-const std::vector<std::string> kTable3Order = {"random",    "centroid",
-                                               "min_eigen_axis", "highest_point",
-                                               "gdi",       "gdi_max",
-                                               "gdi_share", "gdi_share_noise_free",
+const std::vector<std::string> kTable3Order = {"random",
+                                               "centroid",
+                                               "min_eigen_axis",
+                                               "highest_point",
+                                               "gdi",
+                                               "gdi_max",
+                                               "gdi_share",
+                                               "gdi_share_noise_free",
+                                               "gdi_share_true_segmentation",
                                                "oracle"};
 
 bool is_gdi(const std::string& planner) { return planner.rfind("gdi", 0) == 0; }
@@ -425,6 +438,7 @@ std::string failure_table(const std::vector<ExperimentSummaryInput>& experiments
   struct Counts {
     int runs = 0;
     int attempts = 0;
+    int landed_outside = 0;  // successes that bounced out of the drop box
     std::map<Outcome, int> outcomes;
   };
   std::map<std::pair<std::string, std::string>, Counts> counts;
@@ -439,6 +453,7 @@ std::string failure_table(const std::vector<ExperimentSummaryInput>& experiments
       for (const auto& a : run.attempts) {
         ++c.attempts;
         ++c.outcomes[a.outcome];
+        if (a.success() && a.reason == kLandedOutside) ++c.landed_outside;
       }
     }
   }
@@ -450,6 +465,10 @@ std::string failure_table(const std::vector<ExperimentSummaryInput>& experiments
   for (Outcome o : outcomes) {
     header.push_back(to_string(o));
     right.push_back(true);
+    if (o == Outcome::kSuccess) {
+      header.push_back("(landed outside)");
+      right.push_back(true);
+    }
   }
   MdTable t(header, right);
   for (const auto& planner : ordered_planners(planners_seen, kTable3Order)) {
@@ -461,11 +480,14 @@ std::string failure_table(const std::vector<ExperimentSummaryInput>& experiments
       for (Outcome o : outcomes) {
         const auto n = it->second.outcomes.find(o);
         row.push_back(std::to_string(n == it->second.outcomes.end() ? 0 : n->second));
+        if (o == Outcome::kSuccess) row.push_back(std::to_string(it->second.landed_outside));
       }
       t.add(row);
     }
   }
-  return t.str() + "\nAttempts of every experiment, by how they ended.\n";
+  return t.str() +
+         "\nAttempts of every experiment, by how they ended; \"(landed outside)\": successes whose object, let go "
+         "over the drop box, bounced out of it (out of play, picked).\n";
 }
 
 /// Text inside an HTML comment may not contain "--".
@@ -573,9 +595,11 @@ std::string gap_markdown(const ReportProvenance& provenance, const std::vector<E
   const std::vector<Step> steps = {
       {"", "paper (the real cell)", "the paper's average over its rows"},
       {"oracle", "oracle, this cell", "the simulated cell and its objects: the true scene's best top-down grasp"},
-      {"", "GDI with the true segmentation", "not measured yet (one cluster per visible object, its true axis)"},
+      {"gdi_share_true_segmentation", "GDI's stage 5 on the true segmentation, noise-free depth",
+       "the grasp is GDI's (share of positive deviations) on one cluster per visible object with its pixels' "
+       "axis, not the true scene's best"},
       {"gdi_share_noise_free", "GDI, share of positive deviations, noise-free depth",
-       "the grasp is chosen from depth by GDI's five stages, not from the true scene"},
+       "stages 1-4 (sampling, filtering, k-means, axes) find the clusters and axes instead of the true segmentation"},
       {"gdi_share", "GDI, share of positive deviations, Kinect V1 noise", "the Kinect V1's noise on the depth"},
       {"gdi_max", "GDI, eq. 2 as printed (max deviation), Kinect V1 noise",
        "equation 2 read as printed (the maximum) instead of as the text describes (the share)"},

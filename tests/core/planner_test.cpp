@@ -83,6 +83,33 @@ TEST(Plan, SeparatedObjectsGetOneTopGraspEach) {
   EXPECT_EQ(objects.count(-1), 0u) << "a grasp on the floor";
 }
 
+// Stage 5 alone on clusters given from outside (the simulation's true
+// segmentation): the box's centre with its major axis gives plan()'s grasp;
+// the axis across the box closes along its 10 cm side and scores lower; a
+// cluster on the floor is rejected; none proposed is nothing to plan on.
+TEST(RankClusters, GivenClustersAreScoredRankedAndCheckedAsPlanDoes) {
+  const PlanInput input = input_of(box_scene(0.0));
+  PlanConfig config;
+  config.kmeans.clusters = 1;
+  const PlanResult planned = plan(config, input, 0);
+  ASSERT_TRUE(planned.ok()) << planned.reason;
+  const cv::Point2d centre = planned.stages.clustering.centroids[0];
+  const double phi = planned.stages.axes[0].phi_rad;
+  const PlanResult r = rank_clusters(
+      config, input, {{centre + cv::Point2d(200, 0), phi, 10}, {centre, phi + M_PI_2, 10}, {centre, phi, 10}}, 0);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_EQ(r.counts.candidates, 3);
+  EXPECT_EQ(r.counts.rejected_candidates, 1);  // on the floor
+  ASSERT_EQ(r.grasps.size(), 2u);
+  EXPECT_NEAR(r.grasps[0].closing_world.dot(planned.grasps[0].closing_world), 1.0, 1e-12);
+  EXPECT_NEAR((r.grasps[0].centre_world_m - planned.grasps[0].centre_world_m).norm(), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(r.grasps[0].score, planned.grasps[0].score);
+  EXPECT_GT(r.grasps[0].score, r.grasps[1].score);
+  EXPECT_TRUE(r.stages.samples.empty());
+  const PlanResult none = rank_clusters(config, input, {}, 0);
+  EXPECT_EQ(none.status, PlanStatus::kNothingAboveBackground);
+}
+
 TEST(Plan, RanksByScoreAndNumbersFromOne) {
   PlanConfig config;
   const PlanResult r = plan(config, input_of(synth::builtin_scene("clutter")), 0);

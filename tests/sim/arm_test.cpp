@@ -152,6 +152,39 @@ TEST(Arm, GripForceStaysInTheGrippersRange) {
   EXPECT_NO_THROW(sim.command_gripper(0.0, 235.0));
 }
 
+// The 2F-85's grip force is the squeeze the object feels from each finger:
+// close on the box and add up the normal forces of each finger's contacts.
+TEST(Arm, SqueezesWithTheCommandedGripForce) {
+  for (const double force_n : {40.0, 100.0, 200.0}) {
+    ModelPtr model = load_model(data_dir() + "/scenes/hold_test.xml");
+    DataPtr data = make_data(model.get());
+    SimArm sim(model.get(), data.get(), ur5());
+    sim.set_joints(home());
+    const int box = mj_name2id(model.get(), mjOBJ_BODY, "hold_box");
+    const Eigen::Vector3d start = body_pose(data.get(), box).translation();
+    sim.command_gripper(0.085, force_n);
+    for (const double z : {0.18, 0.03}) sim.move_to(*sim.solve(pointing_down(Eigen::Vector3d(start.x(), start.y(), z), M_PI_2)), ArmLimits{});
+    sim.wait(0.3);
+    sim.command_gripper(0.0, force_n);
+    sim.wait(1.0);
+    ASSERT_GT(sim.gripper_opening(), 0.03) << "closed on the box's 50 mm side";
+    double squeeze[2] = {0.0, 0.0};
+    const int fingers[2] = {mj_name2id(model.get(), mjOBJ_BODY, "finger_left"),
+                            mj_name2id(model.get(), mjOBJ_BODY, "finger_right")};
+    for (int i = 0; i < data->ncon; ++i) {
+      const mjContact& c = data->contact[i];
+      const int b1 = model->geom_bodyid[c.geom1], b2 = model->geom_bodyid[c.geom2];
+      if (b1 != box && b2 != box) continue;
+      mjtNum f[6];
+      mj_contactForce(model.get(), data.get(), i, f);
+      for (int k = 0; k < 2; ++k)
+        if (b1 == fingers[k] || b2 == fingers[k]) squeeze[k] += f[0];
+    }
+    EXPECT_NEAR(squeeze[0], force_n, 0.05 * force_n) << "left finger";
+    EXPECT_NEAR(squeeze[1], force_n, 0.05 * force_n) << "right finger";
+  }
+}
+
 TEST(ArmHold, Box) { hold("hold_box", 0.03, 60.0); }
 TEST(ArmHold, Cylinder) { hold("hold_cylinder", 0.06, 60.0); }
 TEST(ArmHold, Sphere) { hold("hold_sphere", 0.03, 60.0); }

@@ -4,6 +4,7 @@
 #include "binpick/objects/catalog.hpp"
 #include "binpick/sim/cell.hpp"
 #include "binpick/sim/oracle.hpp"
+#include "binpick/sim/true_segmentation.hpp"
 #include "binpick/trial/attempt.hpp"
 #include "binpick/trial/method.hpp"
 
@@ -77,6 +78,19 @@ TEST(Oracle, ClosesAcrossTheNarrowestExtentAtTheTop) {
   EXPECT_GT(g.centre_px.y, 0);
 }
 
+// A 220 x 70 mm blister pack lying flat at any yaw: 70 mm across its long
+// edge fits the stroke, but 2.5 degrees off that edge it is 79.5 mm, so the
+// directions tried must include the outline's edges, not only a grid.
+TEST(Oracle, FindsTheNarrowestExtentAtAnyYaw) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    auto cell = alone("toothbrush_pack", "table", seed);
+    sim::OraclePlanner oracle(*cell);
+    const PlanResult r = oracle.plan(paper_plan(), cell->capture(), 0);
+    ASSERT_TRUE(r.ok()) << "seed " << seed << ": " << r.reason;
+    EXPECT_NEAR(r.grasps[0].opening_m, 0.070, 0.003) << "seed " << seed;
+  }
+}
+
 TEST(Oracle, OffersNothingWiderThanTheStroke) {
   // A composition book lies on its 190 x 250 mm face: no closing direction fits.
   auto cell = alone("composition_book", "table", 1);
@@ -118,6 +132,36 @@ TEST(Oracle, ConfigIsValidated) {
   c = {};
   c.finger_outer_m = 0.01;  // inside the stroke
   EXPECT_THROW(c.validate(), std::invalid_argument);
+}
+
+// GDI on the true segmentation proposes one cluster per object it sees,
+// and its best grasp lies on one of them.
+TEST(TrueSegmentation, OneClusterPerVisibleObject) {
+  sim::SceneGenConfig c;
+  c.environment = "table";
+  c.arrangement = sim::Arrangement::kSeparated;
+  c.objects = 3;
+  c.pool = {"soap_bar", "water_bottle", "baseball"};
+  auto cell = sim::generate_scene(c, catalog(), 4, {});
+  sim::TrueSegmentationPlanner planner(*cell);
+  PlanConfig config = trial::method_from_string("gdi_share_true_segmentation")->configure(paper_plan());
+  const PlanResult r = planner.plan(config, cell->capture(), 0);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_EQ(r.counts.candidates, 3) << r.reason;
+  EXPECT_EQ(r.stages.candidates.size(), 3u);
+  EXPECT_TRUE(r.stages.samples.empty());  // stages 1-4 did not run
+  const std::string target = cell->object_near(r.grasps[0].centre_world_m);
+  EXPECT_FALSE(target.empty());
+  // One object alone: one cluster, on it.
+  sim::SceneGenConfig none = c;
+  none.objects = 1;
+  none.pool = {"soap_bar"};
+  auto one = sim::generate_scene(none, catalog(), 4, {});
+  sim::TrueSegmentationPlanner single(*one);
+  const PlanResult s = single.plan(config, one->capture(), 0);
+  ASSERT_TRUE(s.ok()) << s.reason;
+  EXPECT_EQ(s.counts.candidates, 1);
+  EXPECT_EQ(one->object_near(s.grasps[0].centre_world_m).rfind("soap_bar", 0), 0u);
 }
 
 }  // namespace

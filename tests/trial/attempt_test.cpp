@@ -73,7 +73,10 @@ class FakeCell : public DepthSource, public Arm, public Gripper, public Referee 
   std::vector<ObjectView> objects() const override {
     std::vector<ObjectView> v;
     for (const auto& n : present_) v.push_back({n, true, false, false, true});
-    for (const auto& n : dropped_) v.push_back({n, false, true, false, true});
+    // Where a released object landed: the drop box, the ground beside it,
+    // or back in the task-space.
+    for (const auto& n : dropped_)
+      v.push_back({n, landing == Landing::kTaskSpace, landing == Landing::kBox, false, true});
     if (holding_) v.push_back({held_, false, false, true, true});
     return v;
   }
@@ -92,6 +95,8 @@ class FakeCell : public DepthSource, public Arm, public Gripper, public Referee 
     return c;
   }
 
+  enum class Landing { kBox, kOutside, kTaskSpace };
+  Landing landing = Landing::kBox;
   bool reach = true;
   bool hit_floor = false;
   std::vector<bool> script;
@@ -139,9 +144,29 @@ TEST(Attempt, ASuccessfulPickEndsInTheDropBox) {
   Cell cell = fake.cell();
   const AttemptRecord r = run_attempt(cell, gdi_plan(), {}, 1);
   EXPECT_EQ(r.outcome, Outcome::kSuccess) << r.reason;
+  EXPECT_EQ(r.reason, "");
   EXPECT_EQ(r.object, "object_1");
   EXPECT_EQ(r.remaining, 1);
   EXPECT_EQ(r.rank, 1);
+}
+
+// Let go over the drop box is picked, wherever it lands out of play (the
+// reason says when that is beside the box); one that falls back into the
+// task-space is not.
+TEST(Attempt, WhereAReleasedObjectLandsDecidesOnlyWhenItIsBackInPlay) {
+  FakeCell outside(2);
+  outside.landing = FakeCell::Landing::kOutside;
+  Cell c1 = outside.cell();
+  const AttemptRecord a = run_attempt(c1, gdi_plan(), {}, 1);
+  EXPECT_EQ(a.outcome, Outcome::kSuccess);
+  EXPECT_EQ(a.reason, kLandedOutside);
+  FakeCell back(2);
+  back.landing = FakeCell::Landing::kTaskSpace;
+  Cell c2 = back.cell();
+  const AttemptRecord b = run_attempt(c2, gdi_plan(), {}, 1);
+  EXPECT_EQ(b.outcome, Outcome::kDroppedOutside);
+  EXPECT_NE(b.reason.find("fell back into the task-space"), std::string::npos) << b.reason;
+  EXPECT_EQ(b.remaining, 2);
 }
 
 TEST(Attempt, ClosingOnNothingIsItsOwnReason) {

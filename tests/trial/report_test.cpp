@@ -41,9 +41,10 @@ RunRecord run_of(const std::string& experiment, const std::string& planner, int 
     a.attempt = ++n;
     a.seed = 77u + static_cast<unsigned>(n);
     a.planner = planner;
-    a.outcome = c == 'S' ? Outcome::kSuccess : failure;
-    a.reason = c == 'S' ? "" : "lost while lifting";
-    a.object = c == 'S' ? "box_" + std::to_string(n) : "";
+    const bool picked = c == 'S' || c == 'L';  // L: picked, landed outside the drop box
+    a.outcome = picked ? Outcome::kSuccess : failure;
+    a.reason = c == 'L' ? kLandedOutside : picked ? "" : "lost while lifting";
+    a.object = picked ? "box_" + std::to_string(n) : "";
     a.score = 0.98765;
     a.grasp_position_m = Eigen::Vector3d(0.123456789, -0.0000001, 0.05);
     a.grasp_yaw_rad = 1.5707963;
@@ -304,7 +305,7 @@ std::vector<ExperimentSummaryInput> paper_experiments() {
   t3s.table = "III";
   t3s.label = "Separated";
   t3s.arrangement = "separated";
-  t3s.runs = {run_of(t3s.name, "random", 0, 4, "SSFSS", RunEnd::kCleared, Outcome::kClosedOnNothing)};
+  t3s.runs = {run_of(t3s.name, "random", 0, 4, "SLFSS", RunEnd::kCleared, Outcome::kClosedOnNothing)};
   return {red, red2, wood, t3c, t3s};
 }
 
@@ -388,17 +389,17 @@ TEST(TablesMarkdown, TableThreeComparesPlannersWithThePaper) {
 TEST(TablesMarkdown, FailureReasonsCountOutcomesPerPlannerAndArrangement) {
   const auto rows = table_rows(tables_markdown(provenance(), paper_experiments()), "## Failure reasons");
   ASSERT_FALSE(rows.empty());
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"Planner", "Arrangement", "runs", "attempts", "success", "no_grasp",
-                                               "unreachable", "wall_collision", "collision", "closed_on_nothing",
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"Planner", "Arrangement", "runs", "attempts", "success",
+                                               "(landed outside)", "no_grasp", "unreachable", "wall_collision", "collision", "closed_on_nothing",
                                                "slipped", "dropped_outside", "error"}));
   EXPECT_EQ(find_row(rows, "random", "clutter"),
-            (std::vector<std::string>{"random", "clutter", "1", "5", "1", "4", "0", "0", "0", "0", "0", "0", "0"}));
+            (std::vector<std::string>{"random", "clutter", "1", "5", "1", "0", "4", "0", "0", "0", "0", "0", "0", "0"}));
   EXPECT_EQ(find_row(rows, "random", "separated"),
-            (std::vector<std::string>{"random", "separated", "1", "5", "4", "0", "0", "0", "0", "1", "0", "0", "0"}));
+            (std::vector<std::string>{"random", "separated", "1", "5", "4", "1", "0", "0", "0", "0", "1", "0", "0", "0"}));
   // gdi in clutter: Table I's 4 runs (5 + 7 + 6 + 2 attempts: 16 successes,
   // 3 slips, 1 error) and Table III's run (4 successes).
   EXPECT_EQ(find_row(rows, "gdi", "clutter"),
-            (std::vector<std::string>{"gdi", "clutter", "5", "24", "20", "0", "0", "0", "0", "0", "3", "0", "1"}));
+            (std::vector<std::string>{"gdi", "clutter", "5", "24", "20", "0", "0", "0", "0", "0", "0", "3", "0", "1"}));
 }
 
 TEST(TablesMarkdown, ColumnsArePaddedToOneWidth) {
@@ -439,6 +440,8 @@ std::vector<ExperimentSummaryInput> ledger_experiments() {
   e.paper = PaperRow{4, 4, 4, 100, 100};
   e.runs = {run_of(e.name, "oracle", 0, 4, "SSSS", RunEnd::kCleared),
             run_of(e.name, "oracle", 1, 4, "SSFSS", RunEnd::kCleared),
+            run_of(e.name, "gdi_share_true_segmentation", 0, 4, "SFSSS", RunEnd::kCleared),
+            run_of(e.name, "gdi_share_true_segmentation", 1, 4, "SSSS", RunEnd::kCleared),
             run_of(e.name, "gdi_share", 0, 4, "SSFSS", RunEnd::kCleared),
             run_of(e.name, "gdi_share", 1, 4, "SFFSS", RunEnd::kCleared),
             run_of(e.name, "gdi_max", 0, 4, "SFFFFF", RunEnd::kFailureCap),
@@ -457,12 +460,17 @@ TEST(GapMarkdown, StepsFromThePaperToGdiInOrderWithPairedChanges) {
   // OP 4 and 3 of 4: alpha 100, 75 -> 87.5; from the paper's 100: -12.5.
   EXPECT_EQ(rows[2][2].substr(0, 5), "87.50");
   EXPECT_EQ(rows[2][3], "-12.5");
-  EXPECT_EQ(rows[3][0], "GDI with the true segmentation");
-  EXPECT_EQ(rows[3][5], "0");  // not measured
+  EXPECT_EQ(rows[3][0], "GDI's stage 5 on the true segmentation, noise-free depth (`gdi_share_true_segmentation`)");
+  // OP 3, 4 (75, 100) against the oracle's 100, 75: -25 and +25.
+  EXPECT_EQ(rows[3][2].substr(0, 5), "87.50");
+  EXPECT_EQ(rows[3][3].rfind("0.0 ±", 0), 0u) << rows[3][3];
+  EXPECT_EQ(rows[3][5], "2");
   EXPECT_EQ(rows[4][5], "0");  // no noise-free runs here
   EXPECT_EQ(rows[5][0], "GDI, share of positive deviations, Kinect V1 noise (`gdi_share`)");
-  // gdi_share OP 3, 2 (75, 50) against the oracle's 100, 75: -25 on each scene.
-  EXPECT_EQ(rows[5][3], "-25.0 ± 0.0 (n=2)");
+  // gdi_share OP 3, 2 (75, 50) against the true segmentation's 75, 100:
+  // 0 and -50 (the last measured row above, past the unmeasured one).
+  EXPECT_EQ(rows[5][3].rfind("-25.0 ±", 0), 0u) << rows[5][3];
+  EXPECT_NE(rows[5][3].find("(n=2)"), std::string::npos);
   // gdi_max OP 1, 1 (25, 25) against gdi_share's 75, 50: -50, -25.
   EXPECT_EQ(rows[6][3].substr(0, 5), "-37.5");
   EXPECT_NE(rows[7][0].find("protocol"), std::string::npos);
@@ -483,11 +491,12 @@ TEST(TablesMarkdown, ListsBothGdiReadingsAndTheOracleWithTheirMeaning) {
   EXPECT_NE(md.find("- `oracle`: oracle"), std::string::npos);
   // Table III falls back to their Table I runs (marked), after the baselines.
   const auto iii = table_rows(md, "## Table III — comparison of strategies");
-  ASSERT_GE(iii.size(), 8u);
+  ASSERT_GE(iii.size(), 9u);
   EXPECT_EQ(iii[5][0], "gdi_max");
   EXPECT_EQ(iii[6][0], "gdi_share");
-  EXPECT_EQ(iii[7][0], "oracle");
-  EXPECT_EQ(iii[7][1], "87.50 ± 158.83 †");
+  EXPECT_EQ(iii[7][0], "gdi_share_true_segmentation");
+  EXPECT_EQ(iii[8][0], "oracle");
+  EXPECT_EQ(iii[8][1], "87.50 ± 158.83 †");
 }
 
 TEST(IsolationMarkdown, CountsEachMethodPerEnvironmentAndNamesPoolObjectsBelowTarget) {
@@ -508,7 +517,8 @@ TEST(IsolationMarkdown, CountsEachMethodPerEnvironmentAndNamesPoolObjectsBelowTa
 
 TEST(Methods, NamesReadingsAndStreams) {
   EXPECT_EQ(method_names(),
-            "random, centroid, min_eigen_axis, highest_point, gdi, gdi_max, gdi_share, gdi_share_noise_free, oracle");
+            "random, centroid, min_eigen_axis, highest_point, gdi, gdi_max, gdi_share, gdi_share_noise_free, "
+            "gdi_share_true_segmentation, oracle");
   EXPECT_FALSE(method_from_string("gdi_mean"));
   const Method max = *method_from_string("gdi_max");
   const Method share = *method_from_string("gdi_share");
@@ -528,6 +538,12 @@ TEST(Methods, NamesReadingsAndStreams) {
   EXPECT_FALSE(method_from_string("oracle")->configure(AttemptConfig{}).open_fully);
   EXPECT_TRUE(share.configure(AttemptConfig{}).open_fully);
   EXPECT_TRUE(method_from_string("gdi_share_noise_free")->noise_free);
+  // The true segmentation's ledger step: stage 5 of gdi_share on noise-free
+  // depth, from the same random stream.
+  const Method segmented = *method_from_string("gdi_share_true_segmentation");
+  EXPECT_TRUE(segmented.true_segmentation && segmented.noise_free && !segmented.oracle);
+  EXPECT_EQ(segmented.configure(p).gdi.score, GdiScore::kFreeFraction);
+  EXPECT_EQ(segmented.stream(), share.stream());
 }
 
 }  // namespace

@@ -105,4 +105,18 @@ struct PlanResult {
 /// without usable content is reported as kInvalidInput.
 PlanResult plan(const PlanConfig& config, const PlanInput& input, std::uint64_t seed);
 
+/// A cluster given from outside stages 1-4: a stage ablation (the
+/// simulation's true segmentation proposes one per visible object).
+struct ClusterProposal {
+  cv::Point2d centre;   ///< the rectangle's centre, the palm [px]
+  double phi_rad = 0.0; ///< the major axis in the image; the fingers close across it
+  int support = 0;      ///< ties in score: larger first (as a cluster's size)
+};
+
+/// Stage 5 alone on given clusters: each one's GDI rectangle, the same checks
+/// and ranking as plan()'s GDI (config.gdi, config.gripper, the background).
+/// kNothingAboveBackground for no clusters. Throws as plan().
+PlanResult rank_clusters(const PlanConfig& config, const PlanInput& input, const std::vector<ClusterProposal>& clusters,
+                         std::uint64_t seed);
+
 }  // namespace binpick

@@ -1,8 +1,8 @@
 // The oracle: the ceiling of the simulated cell. It plans from the true
 // scene, not from the depth image: the objects' poses and collision geometry,
 // the bin's walls. For each object in the task-space, highest first, it
-// takes a top-down grasp across the object's narrowest horizontal extent
-// that the stroke holds (trying wider extents when the fingers would land on
+// takes a top-down grasp across the narrowest horizontal extent of the
+// object's part above the fingertips that the stroke holds (trying wider extents when the fingers would land on
 // something), centred on that extent along the closing direction and on the
 // centre of mass across it, the pads at the height of the centre of mass
 // within the fingers' reach. It opens the fingers only as wide as the object

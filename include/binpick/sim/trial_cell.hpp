@@ -94,6 +94,10 @@ class TrialCell final : public trial::DepthSource,
   /// An RGB frame of a camera of the cell: "kinect" or "overview" (for
   /// pictures and videos).
   cv::Mat3b render_rgb(const std::string& camera = "kinect");
+  /// What the Kinect sees now, as the index of the object at each pixel
+  /// (into object_bodies()), -1 for anything else: ground truth, for the
+  /// simulation's own planners.
+  cv::Mat1i object_segmentation();
 
   // trial::DepthSource
   trial::DepthFrame capture() override;
@@ -171,6 +175,11 @@ struct SceneGenConfig {
   double settle_timeout_s = 3.0;     ///< longest settle of the whole scene [s] (a rolling cylinder never rests)
   int max_redrops = 3;               ///< rounds of dropping again the objects that left the task-space
   int max_tries = 5;                 ///< scenes tried (seeds derived from the seed) before giving up, [1, 100]
+  /// Clutter drops each object at a random point within this fraction of
+  /// the room the walls leave it, around the task-space's centre, (0, 1]: 1
+  /// the whole task-space; the isolation table drops one object near the
+  /// centre (0.25), so that it shows the object's resting poses, not a wall.
+  double drop_spread = 1.0;
   /// Draw only objects whose middle dimension is at most this [m] (they fit
   /// the gripper in their resting pose); 0: no limit.
   double max_middle_dimension_m = 0.0;

@@ -23,7 +23,10 @@ struct AttemptConfig {
   double approach_height_m = 0.12;   ///< pre-grasp: this far above the grasp along -approach, [0.02, 0.5]
   double lift_height_m = 0.30;       ///< lift the TCP at least to this height above the floor, [0.05, 1];
                                      ///< in a bin also until an object hanging from the fingers clears the rim
-  double grip_force_n = 100.0;       ///< [20, 235]; the 2F-85's range
+  /// The squeeze of each finger [N], [20, 235]; the 2F-85's range. 50 N: what the
+  /// cell applied before its drive force was doubled to mean the squeeze
+  /// (README: choices); at 100 N the light objects sink into the pads.
+  double grip_force_n = 50.0;
   bool open_fully = true;            ///< open to the full stroke before the descent (else the planned opening + margin)
   double opening_margin_m = 0.02;    ///< open this much wider than the planned opening, [0, 0.1]
   double max_opening_m = 0.085;      ///< the gripper's stroke [m], (0, 1]

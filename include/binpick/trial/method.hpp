@@ -7,6 +7,8 @@
 //   gdi_max    GDI, equation 2 as printed: the largest depth deviation
 //   gdi_share  GDI as the text describes it: the share of positive deviations
 //   gdi_share_noise_free  gdi_share on the rendered depth without the Kinect's noise
+//   gdi_share_true_segmentation  gdi_share_noise_free's stage 5 on the true
+//              segmentation (one cluster per visible object; simulation only)
 //   oracle     the true scene's best top-down grasp (simulation only)
 #pragma once
 
@@ -26,6 +28,8 @@ struct Method {
   std::optional<GdiScore> gdi_score;        ///< the reading of equation 2 it forces, if any
   bool oracle = false;                      ///< plans from the simulation's ground truth
   bool noise_free = false;                  ///< sees the rendered depth without the camera's noise
+  /// Stages 1-4 replaced by the simulation's true segmentation (GDI only).
+  bool true_segmentation = false;
   std::string description;                  ///< for tables
   /// The plan configuration it runs with, from an experiment's.
   PlanConfig configure(PlanConfig plan) const;

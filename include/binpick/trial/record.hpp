@@ -14,19 +14,22 @@ namespace binpick::trial {
 
 /// How an attempt ended. Every failure has its own reason.
 enum class Outcome {
-  kSuccess,          ///< the object ended in the drop box
+  kSuccess,          ///< carried out of the task-space and let go over the drop box
   kNoGrasp,          ///< the planner found no grasp
   kUnreachable,      ///< no inverse-kinematics solution for a waypoint
   kWallCollision,    ///< the gripper's footprint at the grasp would hit the bin walls (checked before moving)
   kCollision,        ///< the gripper hit the bin, the table or a pile it could not enter on the way down
   kClosedOnNothing,  ///< the fingers closed without an object between them
   kSlipped,          ///< an object was held after closing but lost while lifting or carrying
-  kDroppedOutside,   ///< held to the drop box but it landed elsewhere
+  kDroppedOutside,   ///< let go over the drop box but it fell back into the task-space or stayed in the fingers
   kError,            ///< the simulation failed (NaN, contact overflow, warning): the run stops
 };
 /// "success", "no_grasp", "unreachable", "wall_collision", "collision",
 /// "closed_on_nothing", "slipped", "dropped_outside", "error".
 const char* to_string(Outcome outcome);
+/// The reason of a success whose object landed outside the drop box (out of
+/// play, on the ground): counted apart in the tables.
+inline constexpr const char* kLandedOutside = "landed outside the drop box";
 std::optional<Outcome> outcome_from_string(const std::string& name);
 /// Every outcome in declaration order.
 std::vector<Outcome> all_outcomes();
