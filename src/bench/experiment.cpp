@@ -85,6 +85,7 @@ nlohmann::json Experiment::to_json() const {
   j["environment"] = scene.environment;
   j["arrangement"] = sim::to_string(scene.arrangement);
   j["objects"] = scene.objects;
+  if (scene.min_gap_m > 0) j["min_gap_m"] = scene.min_gap_m;  // only when set: older results echo without it
   j["pool"] = {{"names", scene.pool},
                {"max_middle_dimension_m", scene.max_middle_dimension_m},
                {"min_smallest_dimension_m", scene.min_smallest_dimension_m}};
@@ -117,7 +118,7 @@ Experiment read_experiment(const std::string& path) {
   }
   check_keys(path, "", root,
              {"name", "title", "table", "label", "environment", "arrangement", "objects", "planners", "repeats", "seed",
-              "paper", "k", "pool", "limits", "attempt", "sleep", "plan"});
+              "paper", "k", "pool", "limits", "attempt", "sleep", "plan", "min_gap_m"});
   Experiment e;
   e.source = path;
   e.name = fs::path(path).stem().string();
@@ -136,6 +137,7 @@ Experiment read_experiment(const std::string& path) {
     else fail(path, "arrangement", root["arrangement"], "expected clutter or separated, got '" + a + "'");
   }
   optional_field(root, "objects", e.scene.objects, [&](const YAML::Node& n) { return to_int(path, "objects", n); });
+  optional_field(root, "min_gap_m", e.scene.min_gap_m, [&](const YAML::Node& n) { return to_double(path, "min_gap_m", n); });
   if (root["planners"]) {
     const YAML::Node n = root["planners"];
     if (!n.IsSequence() || n.size() == 0) fail(path, "planners", n, "expected a list of planner names");

@@ -62,14 +62,14 @@ struct Rect {
   Eigen::Vector2d c, u, v;
   double hu = 0, hv = 0;
 };
-Rect footprint_rect(const Footprint& f, const Eigen::Vector2d& com, double yaw_rad, double scale) {
+Rect footprint_rect(const Footprint& f, const Eigen::Vector2d& com, double yaw_rad, double scale, double grow = 0.0) {
   Rect r;
   r.u = Eigen::Vector2d(std::cos(yaw_rad), std::sin(yaw_rad));
   r.v = Eigen::Vector2d(-r.u.y(), r.u.x());
   const Eigen::Vector2d mid = 0.5 * (f.lo + f.hi), half = 0.5 * (f.hi - f.lo);
   r.c = com + mid.x() * r.u + mid.y() * r.v;
-  r.hu = scale * half.x() + 0.002;
-  r.hv = scale * half.y() + 0.002;
+  r.hu = scale * half.x() + 0.002 + grow;
+  r.hv = scale * half.y() + 0.002 + grow;
   return r;
 }
 // Separating-axis test for two rectangles.
@@ -91,40 +91,45 @@ bool inside(const Rect& r, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi)
   return true;
 }
 
-// Separated: natural pose, random yaw, footprints apart; when they do not
-// all fit, the footprints are shrunk in 4% steps (to 80%), so that in a full
-// task-space objects touch now and then, as in the paper's "placed separately
-// in random pose, even sometimes in overlapping situations".
+// Separated: natural pose, random yaw, footprints `min_gap` apart; when
+// they do not all fit, the gap is halved twice and then dropped, and then the
+// footprints are shrunk in 4% steps (to 80%), so that in a full task-space
+// objects touch now and then, as in the paper's "placed separately in random
+// pose, even sometimes in overlapping situations".
 void place_separated(std::vector<ObjectPlacement>& objs, const std::vector<Footprint>& fp, const Eigen::Vector2d& half,
-                     detail::Rng& rng) {
+                     double min_gap, detail::Rng& rng) {
   const Eigen::Vector2d lo = kCentre - half + Eigen::Vector2d::Constant(0.005);
   const Eigen::Vector2d hi = kCentre + half - Eigen::Vector2d::Constant(0.005);
-  for (double scale = 1.0; scale > 0.79; scale -= 0.04) {
-    for (int round = 0; round < 4; ++round) {
-      std::vector<Rect> placed;
-      std::vector<double> yaws;
-      bool ok = true;
-      for (std::size_t i = 0; i < objs.size() && ok; ++i) {
-        bool found = false;
-        for (int tries = 0; tries < 400 && !found; ++tries) {
-          const Eigen::Vector2d c(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()));
-          const double yaw_rad = rng.uniform(0, 2 * M_PI);
-          const Rect r = footprint_rect(fp[i], c, yaw_rad, scale);
-          if (!inside(footprint_rect(fp[i], c, yaw_rad, 1.0), lo, hi)) continue;
-          found = true;
-          for (const Rect& q : placed) found = found && !overlap(q, r);
-          if (found) {
-            placed.push_back(r);
-            yaws.push_back(yaw_rad);
-            objs[i].position_m = Eigen::Vector3d(c.x(), c.y(), -fp[i].lowest_z + 0.003);
-            objs[i].orientation = yaw(yaw_rad);
-          }
+  // One try at placing them all, each footprint scaled and grown by half
+  // the gap (inside the walls as it is).
+  auto place_all = [&](double scale, double gap) {
+    std::vector<Rect> placed;
+    for (std::size_t i = 0; i < objs.size(); ++i) {
+      bool found = false;
+      for (int tries = 0; tries < 400 && !found; ++tries) {
+        const Eigen::Vector2d c(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()));
+        const double yaw_rad = rng.uniform(0, 2 * M_PI);
+        const Rect r = footprint_rect(fp[i], c, yaw_rad, scale, 0.5 * gap);
+        if (!inside(footprint_rect(fp[i], c, yaw_rad, 1.0), lo, hi)) continue;
+        found = true;
+        for (const Rect& q : placed) found = found && !overlap(q, r);
+        if (found) {
+          placed.push_back(r);
+          objs[i].position_m = Eigen::Vector3d(c.x(), c.y(), -fp[i].lowest_z + 0.003);
+          objs[i].orientation = yaw(yaw_rad);
         }
-        ok = found;
       }
-      if (ok) return;
+      if (!found) return false;
     }
-  }
+    return true;
+  };
+  if (min_gap > 0)
+    for (const double gap : {min_gap, 0.5 * min_gap, 0.25 * min_gap})
+      for (int round = 0; round < 4; ++round)
+        if (place_all(1.0, gap)) return;
+  for (double scale = 1.0; scale > 0.79; scale -= 0.04)
+    for (int round = 0; round < 4; ++round)
+      if (place_all(scale, 0.0)) return;
   throw SceneError("cannot stand " + std::to_string(objs.size()) + " objects apart in the task-space");
 }
 
@@ -202,6 +207,7 @@ void SceneGenConfig::validate() const {
   detail::check_int_range("scene.max_redrops", max_redrops, 0, 20);
   detail::check_int_range("scene.max_tries", max_tries, 1, 100);
   detail::check_range("scene.drop_spread", drop_spread, 0.0, 1.0, true);
+  detail::check_range("scene.min_gap_m", min_gap_m, 0.0, 0.1);
   detail::check_range("scene.max_middle_dimension_m", max_middle_dimension_m, 0.0, 10.0);
   detail::check_range("scene.min_smallest_dimension_m", min_smallest_dimension_m, 0.0, 10.0);
 }
@@ -257,7 +263,7 @@ std::unique_ptr<TrialCell> generate_once(const SceneGenConfig& config, const obj
   if (config.arrangement == Arrangement::kClutter) {
     for (std::size_t i = 0; i < spec.objects.size(); ++i) spec.objects[i].position_m = parking(i);
   } else {
-    place_separated(spec.objects, fp, half, rng);
+    place_separated(spec.objects, fp, half, config.min_gap_m, rng);
   }
 
   TrialCellConfig cc = cell_config;

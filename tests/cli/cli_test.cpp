@@ -517,6 +517,8 @@ TEST_F(Cli, TrialRejectsBadExperimentsAndWritesNothing) {
   expect_bad_input("trial --experiment " + path("sleep.yaml"), "sleep.yaml", "sleep.motion_m");
   write("sleepkey.yaml", experiment_yaml("sleepkey", "sleep: {enable: false}\n"));
   expect_bad_input("trial --experiment " + path("sleepkey.yaml"), "sleepkey.yaml", "sleep.enable");
+  write("gap.yaml", experiment_yaml("gap", "min_gap_m: 0.5\n"));
+  expect_bad_input("trial --experiment " + path("gap.yaml"), "gap.yaml", "min_gap_m");
 }
 
 TEST_F(Cli, ObjectsTryRunsAnImportedMesh) {

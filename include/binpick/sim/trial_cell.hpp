@@ -180,6 +180,10 @@ struct SceneGenConfig {
   /// the whole task-space; the isolation table drops one object near the
   /// centre (0.25), so that it shows the object's resting poses, not a wall.
   double drop_spread = 1.0;
+  /// Separated: the footprints at least this far apart [m], [0, 0.1]; where
+  /// they do not all fit, halved (twice) and then 0, before the footprints
+  /// are shrunk. 0: 2 mm apart as before.
+  double min_gap_m = 0.0;
   /// Draw only objects whose middle dimension is at most this [m] (they fit
   /// the gripper in their resting pose); 0: no limit.
   double max_middle_dimension_m = 0.0;
