@@ -110,6 +110,7 @@ void TcpStream::send(const void* data, std::size_t size, Milliseconds timeout) {
       if (!wait_for(fd_, POLLOUT, deadline)) fail("sending timed out");
       continue;
     }
+    if (errno == EPIPE || errno == ECONNRESET) fail("the peer closed the connection while sending (" + errno_text() + ")");
     fail("sending failed (" + errno_text() + ")");
   }
 }
@@ -121,6 +122,9 @@ std::size_t TcpStream::read_some(void* data, std::size_t size, Clock::time_point
     if (n > 0) return static_cast<std::size_t>(n);
     if (n == 0) fail(std::string("the peer closed the connection while ") + doing);
     if (errno == EINTR) continue;
+    // A peer that closes with our request still unread in its buffer resets
+    // the connection instead (RFC 1122 4.2.2.13): the same hang-up.
+    if (errno == ECONNRESET) fail(std::string("the peer closed the connection (reset) while ") + doing);
     if (errno != EAGAIN && errno != EWOULDBLOCK) fail(std::string(doing) + " failed (" + errno_text() + ")");
     if (!wait_for(fd_, POLLIN, deadline)) fail(std::string("timed out ") + doing);
   }
