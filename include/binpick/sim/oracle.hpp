@@ -48,7 +48,7 @@ struct OracleConfig {
   /// object blocked by another object (highest first): a finger may push a
   /// neighbour aside, as on a real cell. Never one blocked by the bin.
   bool offer_blocked = true;
-  int angles = 36;                     ///< closing directions tried over half a turn, [4, 360]
+  int angles = 36;                     ///< closing directions tried over half a turn (and those across the footprint's edges), [4, 360]
   void validate() const;
 };
 
