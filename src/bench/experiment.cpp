@@ -308,7 +308,9 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
         rc.limits = e.limits;
         rc.seed = job.run_seed;
         trial::Cell c = cell->cell();
-        std::unique_ptr<sim::OraclePlanner> oracle;
+        // The methods that read the true scene plan with the simulation's own
+        // planners; the others with the core's plan() on the depth frame.
+        std::unique_ptr<trial::GraspPlanner> truth;
         if (job.planner.oracle) {
           // The oracle checks the fingers where this attempt will put them.
           sim::OracleConfig oc;
@@ -316,14 +318,11 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
           oc.opening_margin_m = rc.attempt.opening_margin_m;
           oc.floor_clearance_m = rc.attempt.floor_clearance_m;
           oc.min_finger_depth_m = rc.attempt.min_finger_depth_m;
-          oracle = std::make_unique<sim::OraclePlanner>(*cell, oc);
-          c.planner = oracle.get();
+          truth = std::make_unique<sim::OraclePlanner>(*cell, oc);
+        } else if (job.planner.true_segmentation) {
+          truth = std::make_unique<sim::TrueSegmentationPlanner>(*cell);
         }
-        std::unique_ptr<sim::TrueSegmentationPlanner> segmented;
-        if (job.planner.true_segmentation) {
-          segmented = std::make_unique<sim::TrueSegmentationPlanner>(*cell);
-          c.planner = segmented.get();
-        }
+        c.planner = truth.get();
         const int expected = e.scene.objects + 1;
         auto on_attempt = [&](const AttemptRecord& a) {
           if (!options.progress) return;
