@@ -6,15 +6,17 @@
      limit of twice the grip force (it moves both fingers: each squeezes with
      half of it; 2F-85: 20-235 N; default 100 N, binpick changes it per run). The right finger follows through a
      joint equality, so the fingers close symmetrically. Pads: friction 1.0
-     with priority over the objects, condim 4 (torsional friction 0.01 m, about a
-     2F-85 pad's rubber patch, resists the spin of a held object), stiff solref/solimp so that the pads do not sink. -->
+     with priority over the objects, condim 4 (torsional friction 0.005 m: it resists
+     the spin of a held object; at 0.01 m MuJoCo 2.2.2 diverged on a light object held
+     at the full squeeze, README, the choices table), stiff solref/solimp so that the
+     pads do not sink. -->
 <mujoco>
   <default>
     <default class="gripper">
       <joint armature="0.01" damping="40" limited="true"/>
       <geom contype="1" conaffinity="1" group="2" mass="0.05" friction="0.8 0.005 0.0001"/>
       <default class="pad">
-        <geom type="capsule" size="0.004" friction="1.0 0.01 0.0001" priority="1" condim="4"
+        <geom type="capsule" size="0.004" friction="1.0 0.005 0.0001" priority="1" condim="4"
               solref="0.004 1" solimp="0.95 0.99 0.001" rgba="0.1 0.1 0.1 1" mass="0.005"/>
       </default>
     </default>

@@ -96,7 +96,9 @@ nlohmann::json Experiment::to_json() const {
   j["seed"] = seed;
   if (paper) j["paper"] = {{"not", paper->not_}, {"op", paper->op}, {"mt", paper->mt}, {"alpha", paper->alpha_pct}, {"beta", paper->beta_pct}};
   j["k"] = k.per_object ? nlohmann::json{{"per_object", true}} : nlohmann::json{{"min", k.k_min}, {"max", k.k_max}};
-  j["limits"] = {{"max_attempts", limits.max_attempts}, {"max_consecutive_failures", limits.max_consecutive_failures}};
+  j["limits"] = {{"max_attempts", limits.max_attempts},
+                 {"max_consecutive_failures", limits.max_consecutive_failures},
+                 {"count_unexecuted", limits.count_unexecuted}};
   j["attempt"] = {{"approach_height_m", attempt.approach_height_m}, {"lift_height_m", attempt.lift_height_m},
                   {"grip_force_n", attempt.grip_force_n}, {"open_fully", attempt.open_fully},
                   {"opening_margin_m", attempt.opening_margin_m},
@@ -183,10 +185,12 @@ Experiment read_experiment(const std::string& path) {
                    [&](const YAML::Node& n) { return to_double(path, "pool.min_smallest_dimension_m", n); });
   }
   if (const YAML::Node l = root["limits"]) {
-    check_keys(path, "limits", l, {"max_attempts", "max_consecutive_failures"});
+    check_keys(path, "limits", l, {"max_attempts", "max_consecutive_failures", "count_unexecuted"});
     optional_field(l, "max_attempts", e.limits.max_attempts, [&](const YAML::Node& n) { return to_int(path, "limits.max_attempts", n); });
     optional_field(l, "max_consecutive_failures", e.limits.max_consecutive_failures,
                    [&](const YAML::Node& n) { return to_int(path, "limits.max_consecutive_failures", n); });
+    optional_field(l, "count_unexecuted", e.limits.count_unexecuted,
+                   [&](const YAML::Node& n) { return to_bool(path, "limits.count_unexecuted", n); });
   }
   if (const YAML::Node a = root["attempt"]) {
     check_keys(path, "attempt", a,

@@ -278,14 +278,14 @@ int run_and_write(std::vector<bench::Experiment> experiments, const TrialOptions
   }
   if (!isolation.empty()) {
     const auto inputs = isolation_inputs(isolation, alone, pool);
-    std::map<std::string, std::pair<int, int>> oracle;  // object -> successes, attempts
+    std::map<std::string, std::pair<int, int>> oracle;  // object -> poses picked, poses (one try each)
     for (const auto& in : inputs)
       for (const auto& r : in.runs)
-        if (r.planner == "oracle")
-          for (const auto& a : r.attempts) {
-            oracle[in.object].first += a.success();
-            ++oracle[in.object].second;
-          }
+        if (r.planner == "oracle") {
+          oracle[in.object].first +=
+              std::any_of(r.attempts.begin(), r.attempts.end(), [](const trial::AttemptRecord& a) { return a.success(); });
+          ++oracle[in.object].second;
+        }
     int met = 0;
     for (const auto& [name, sa] : oracle) met += sa.first >= kOracleTarget * sa.second;
     std::printf("objects alone: the oracle picks %d of %zu objects in at least %.0f%% of its attempts (%s/objects.md)\n",

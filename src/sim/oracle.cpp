@@ -256,7 +256,9 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
     std::string blocker;  // empty: free
     bool by_cell = false;  // blocked by the bin or the table, which no finger pushes aside
   };
-  auto try_grasp = [&](const Target& t, double angle, double span, double mid, Try& out) -> bool {
+  // `shallow` in [0, 1]: from the centre-of-mass depth (0) to the shallowest
+  // the attempt allows (1), for when the neighbours leave no room lower down.
+  auto try_grasp = [&](const Target& t, double angle, double span, double mid, double shallow, Try& out) -> bool {
     const int b = bodies[static_cast<std::size_t>(t.index)];
     const Vec2 com(d->xipos[3 * b], d->xipos[3 * b + 1]);
     const Vec2 u(std::cos(angle), std::sin(angle));
@@ -288,9 +290,10 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
     // the object's middle rather than under a round object's equator; within
     // the fingers' reach below the top and never nearer the floor than the
     // attempt allows.
-    const double tcp_z = std::max(std::clamp(d->xipos[3 * b + 2] + config_.tip_below_tcp_m, top - deepest,
+    const double com_z = std::max(std::clamp(d->xipos[3 * b + 2] + config_.tip_below_tcp_m, top - deepest,
                                              top - config_.min_finger_depth_m),
                                   ws.floor_z_m + config_.floor_clearance_m);
+    const double tcp_z = com_z + shallow * std::max(0.0, top - config_.min_finger_depth_m - com_z);
     const double tip_z = tcp_z - config_.tip_below_tcp_m;
 
     // What the fingers (as they will be opened: their inner faces at half
@@ -393,16 +396,23 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
     bool found = false;
     Try first, attempt;
     bool have_first = false;
-    for (const Candidate& c : candidates) {
-      if (!try_grasp(t, c.angle, c.span, c.mid, attempt)) continue;
-      if (!have_first) {
-        first = attempt;
-        have_first = true;
+    // Every direction with the pads at the centre of mass first, then
+    // shallower: a grasp of the object's top is less secure than one of its
+    // middle, but it is a grasp where the neighbours leave no room lower down.
+    for (const double shallow : {0.0, 0.5, 1.0}) {
+      if (shallow > 0.0 && !config_.shallower) break;
+      for (const Candidate& c : candidates) {
+        if (!try_grasp(t, c.angle, c.span, c.mid, shallow, attempt)) continue;
+        if (!have_first) {
+          first = attempt;
+          have_first = true;
+        }
+        if (attempt.blocker.empty()) {
+          found = true;
+          break;
+        }
       }
-      if (attempt.blocker.empty()) {
-        found = true;
-        break;
-      }
+      if (found) break;
     }
     if (found) {
       result.grasps.push_back(attempt.grasp);

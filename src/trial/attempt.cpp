@@ -144,7 +144,8 @@ AttemptRecord run_attempt(Cell& cell, const AttemptPlan& attempt_plan, const Att
   r.planner = attempt_plan.method.empty() ? to_string(attempt_plan.config.planner) : attempt_plan.method;
   const std::set<std::string> before = in_task_space(cell.referee->objects());
 
-  bool moved = false;
+  bool moved = false;    // to go home and open at the end
+  r.executed = false;    // until the arm moves to the grasp
   auto finish = [&](Outcome outcome, std::string reason) {
     r.outcome = outcome;
     r.reason = std::move(reason);
@@ -236,6 +237,7 @@ AttemptRecord run_attempt(Cell& cell, const AttemptPlan& attempt_plan, const Att
 
   // Above the grasp, opened.
   moved = true;
+  r.executed = true;
   cell.gripper->open(motion.opening_m);
   if (cell.arm->move_to(motion.pre_grasp) != MotionStatus::kDone)
     return finish(Outcome::kUnreachable, "the move above the grasp failed");

@@ -95,6 +95,7 @@ const char* to_string(RunEnd end) {
     case RunEnd::kCleared: return "cleared";
     case RunEnd::kAttemptCap: return "attempt_cap";
     case RunEnd::kFailureCap: return "failure_cap";
+    case RunEnd::kNoExecutableGrasp: return "no_executable_grasp";
     case RunEnd::kError: return "error";
   }
   return "unknown";
@@ -103,15 +104,14 @@ const char* to_string(RunEnd end) {
 RunMetrics metrics(const RunRecord& run) {
   RunMetrics m;
   m.not_ = std::max(run.objects, 0);
-  m.attempts = static_cast<int>(run.attempts.size());
-  // Attempts are counted in log order; the `attempt` numbers are not trusted
+  // Trials are counted in log order; the `attempt` numbers are not trusted
   // to be contiguous.
-  int index = 0;
   for (const AttemptRecord& a : run.attempts) {
-    ++index;
+    if (!run.limits.is_trial(a)) continue;
+    ++m.attempts;
     if (!a.success()) continue;
     ++m.successes;
-    if (index <= m.not_) ++m.op;
+    if (m.attempts <= m.not_) ++m.op;
   }
   m.cleared = run.end == RunEnd::kCleared;
   m.mt = m.cleared ? m.attempts : run.limits.attempt_cap(run.objects);

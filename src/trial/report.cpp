@@ -86,7 +86,7 @@ std::vector<std::string> attempt_header(bool with_timing) {
                                 "seed",       "outcome", "reason",     "target",     "object",
                                 "rank",       "score",
                                 "grasp_x_m",  "grasp_y_m", "grasp_z_m", "yaw_rad",   "opening_m",
-                                "knocked_out", "remaining"};
+                                "knocked_out", "remaining", "trial"};
   if (with_timing) {
     h.insert(h.end(), {"plan_ms", "render_ms", "attempt_ms"});
   }
@@ -117,7 +117,8 @@ std::vector<std::string> attempt_fields(const RunRecord& run, const AttemptRecor
                                 fixed(a.grasp_yaw_rad, 6),
                                 fixed(a.opening_m, 6),
                                 std::to_string(a.knocked_out),
-                                std::to_string(a.remaining)};
+                                std::to_string(a.remaining),
+                                run.limits.is_trial(a) ? "1" : "0"};
   if (with_timing) {
     f.insert(f.end(), {fixed(a.plan_ms, 1), fixed(a.render_ms, 1), fixed(a.attempt_ms, 1)});
   }
@@ -438,6 +439,7 @@ std::string failure_table(const std::vector<ExperimentSummaryInput>& experiments
   struct Counts {
     int runs = 0;
     int attempts = 0;
+    int not_trials = 0;      // plans with no executable grasp, not counted as trials
     int landed_outside = 0;  // successes that bounced out of the drop box
     std::map<Outcome, int> outcomes;
   };
@@ -452,6 +454,7 @@ std::string failure_table(const std::vector<ExperimentSummaryInput>& experiments
       ++c.runs;
       for (const auto& a : run.attempts) {
         ++c.attempts;
+        if (!run.limits.is_trial(a)) ++c.not_trials;
         ++c.outcomes[a.outcome];
         if (a.success() && a.reason == kLandedOutside) ++c.landed_outside;
       }
@@ -459,8 +462,8 @@ std::string failure_table(const std::vector<ExperimentSummaryInput>& experiments
   }
   if (counts.empty()) return "_No runs._\n";
   const std::vector<std::string> arrangements = ordered_planners(arrangements_seen, {"clutter", "separated"});
-  std::vector<std::string> header = {"Planner", "Arrangement", "runs", "attempts"};
-  std::vector<bool> right = {false, false, true, true};
+  std::vector<std::string> header = {"Planner", "Arrangement", "runs", "attempts", "(not trials)"};
+  std::vector<bool> right = {false, false, true, true, true};
   const std::vector<Outcome> outcomes = all_outcomes();
   for (Outcome o : outcomes) {
     header.push_back(to_string(o));
@@ -476,7 +479,8 @@ std::string failure_table(const std::vector<ExperimentSummaryInput>& experiments
       const auto it = counts.find({planner, arrangement});
       if (it == counts.end()) continue;
       std::vector<std::string> row = {planner, arrangement.empty() ? kDash : arrangement,
-                                      std::to_string(it->second.runs), std::to_string(it->second.attempts)};
+                                      std::to_string(it->second.runs), std::to_string(it->second.attempts),
+                                      std::to_string(it->second.not_trials)};
       for (Outcome o : outcomes) {
         const auto n = it->second.outcomes.find(o);
         row.push_back(std::to_string(n == it->second.outcomes.end() ? 0 : n->second));
@@ -486,8 +490,10 @@ std::string failure_table(const std::vector<ExperimentSummaryInput>& experiments
     }
   }
   return t.str() +
-         "\nAttempts of every experiment, by how they ended; \"(landed outside)\": successes whose object, let go "
-         "over the drop box, bounced out of it (out of play, picked).\n";
+         "\nAttempts of every experiment, by how they ended; \"(not trials)\": plans with no executable grasp "
+         "(no grasp, or every grasp failing the checks before the arm moves), logged but not counted as trials; "
+         "\"(landed outside)\": successes whose object, let go over the drop box, bounced out of it (out of play, "
+         "picked).\n";
 }
 
 /// Text inside an HTML comment may not contain "--".
@@ -537,6 +543,7 @@ std::string attempts_jsonl(const ReportProvenance& provenance, const std::vector
                    {"opening_m", jnumber(a.opening_m)},
                    {"knocked_out", a.knocked_out},
                    {"remaining", a.remaining},
+                   {"trial", run.limits.is_trial(a)},
                    {"plan_ms", jnumber(a.plan_ms)},
                    {"render_ms", jnumber(a.render_ms)},
                    {"attempt_ms", jnumber(a.attempt_ms)},
@@ -603,7 +610,8 @@ std::string gap_markdown(const ReportProvenance& provenance, const std::vector<E
       {"gdi_share", "GDI, share of positive deviations, Kinect V1 noise", "the Kinect V1's noise on the depth"},
       {"gdi_max", "GDI, eq. 2 as printed (max deviation), Kinect V1 noise",
        "equation 2 read as printed (the maximum) instead of as the text describes (the share)"},
-      {"", "protocol: failure memory, a plan with no executable grasp", "not measured yet"},
+      {"", "protocol: a failure memory (a failed grasp's region not chosen again)",
+       "not measured yet; in every row above a plan with no executable grasp is not a trial (README)"},
   };
   std::string s = markdown_heading("# binpick: the gap to the paper, step by step", provenance);
   s += "Each row changes one thing from the row above, on the same scenes and seeds (each repeat of an "
@@ -675,13 +683,15 @@ std::string isolation_markdown(const ReportProvenance& provenance, const std::ve
   struct Tally {
     int attempts = 0, successes = 0;
     std::map<std::string, int> failures;
+    // One pose, one try: a run picks its object or fails as its last
+    // attempt did (plans with no executable grasp may come before it).
     void add(const RunRecord& run) {
-      for (const auto& a : run.attempts) {
-        ++attempts;
-        if (a.success()) ++successes;
-        else ++failures[to_string(a.outcome)];
-      }
-      if (run.end == RunEnd::kError) ++failures["error"];
+      ++attempts;
+      const bool picked = std::any_of(run.attempts.begin(), run.attempts.end(),
+                                      [](const AttemptRecord& a) { return a.success(); });
+      if (picked) ++successes;
+      else if (run.end == RunEnd::kError || run.attempts.empty()) ++failures["error"];
+      else ++failures[to_string(run.attempts.back().outcome)];
     }
     std::string text() const {
       if (attempts == 0) return kDash;

@@ -45,15 +45,21 @@ RunRecord run_clear(Cell& cell, const RunConfig& config, const std::function<voi
   }
   const int cap = config.limits.attempt_cap(run.objects);
   int present = run.objects;
-  int consecutive_failures = 0;
+  int trials = 0;
+  int consecutive_failures = 0;  // failed trials in a row
+  int consecutive_idle = 0;      // plans with no executable grasp in a row (when they are not trials)
   run.end = RunEnd::kCleared;
   while (present > 0) {
-    if (static_cast<int>(run.attempts.size()) >= cap) {
+    if (trials >= cap) {
       run.end = RunEnd::kAttemptCap;
       break;
     }
     if (consecutive_failures >= config.limits.max_consecutive_failures) {
       run.end = RunEnd::kFailureCap;
+      break;
+    }
+    if (consecutive_idle >= config.limits.max_consecutive_failures) {
+      run.end = RunEnd::kNoExecutableGrasp;
       break;
     }
     const int n = static_cast<int>(run.attempts.size()) + 1;
@@ -64,7 +70,15 @@ RunRecord run_clear(Cell& cell, const RunConfig& config, const std::function<voi
     ap.config.kmeans.clusters = config.k.choose(ap.seed, present);
     AttemptRecord a = run_attempt(cell, ap, config.attempt, n, n == 1 ? on_first_plan : nullptr);
     present = a.remaining;
-    consecutive_failures = a.success() ? 0 : consecutive_failures + 1;
+    if (config.limits.is_trial(a)) {
+      ++trials;
+      consecutive_idle = 0;
+      consecutive_failures = a.success() ? 0 : consecutive_failures + 1;
+    } else {
+      // Nothing moved: the next plan sees the same scene with a fresh image
+      // and seed. The failures in a row are neither broken nor extended.
+      ++consecutive_idle;
+    }
     run.attempts.push_back(a);
     if (on_attempt) on_attempt(run.attempts.back());
     if (a.outcome == Outcome::kError) {

@@ -125,6 +125,36 @@ TEST(Oracle, HighestObjectFirstAndNoFingerOnANeighbour) {
   EXPECT_NE(a.outcome, trial::Outcome::kNoGrasp) << a.reason;
 }
 
+// Where the pads at the centre of mass would land on a neighbour, the
+// oracle grasps the object's top instead: shallower, and free.
+TEST(Oracle, GraspsShallowerWhereTheNeighboursLeaveNoRoomLower) {
+  sim::SceneGenConfig c;
+  c.environment = "bin";
+  c.arrangement = sim::Arrangement::kClutter;
+  c.objects = 12;
+  c.pool = {"banana", "baseball", "bottle_brush", "brush", "deodorant_stick", "dry_erase_eraser", "flashlight",
+            "foil_roll", "light_bulb", "screwdriver", "soap_bar", "spray_can", "stapler", "toothbrush_pack",
+            "toy_car", "water_bottle"};
+  auto cell = sim::generate_scene(c, catalog(), 9, {});  // a pile where it matters (seeds 1-12 tried: 5 of them)
+  sim::OracleConfig deep;
+  deep.shallower = false;
+  sim::OraclePlanner deep_oracle(*cell, deep), oracle(*cell);
+  PlanConfig plan = paper_plan();
+  plan.top_n = 100;  // every object's grasp, so that the counts cover them all
+  const auto frame = cell->capture();
+  const PlanResult a = deep_oracle.plan(plan, frame, 0);
+  const PlanResult b = oracle.plan(plan, frame, 0);
+  ASSERT_EQ(a.counts.candidates, b.counts.candidates);
+  const int free_deep = a.counts.candidates - a.counts.rejected_candidates;
+  const int free_any = b.counts.candidates - b.counts.rejected_candidates;
+  EXPECT_GT(free_any, free_deep) << a.reason << "\n" << b.reason;
+  // The shallower ones still hold the attempt's minimum depth and the fingers' reach.
+  for (const Grasp& g : b.grasps) {
+    EXPECT_GE(g.finger_depth_m, 0.015 - 1e-9);
+    EXPECT_LE(g.finger_depth_m, 0.04 + 1e-9);
+  }
+}
+
 TEST(Oracle, ConfigIsValidated) {
   sim::OracleConfig c;
   c.angles = 2;

@@ -236,16 +236,74 @@ TEST(Run, ClearsAndCountsLikeThePaper) {
 
 TEST(Run, StopsAtTheConsecutiveFailureCap) {
   FakeCell fake(3);
-  fake.reach = false;
+  fake.script = {false};  // every grasp closes on nothing
   Cell cell = fake.cell();
   RunConfig rc;
   rc.limits.max_consecutive_failures = 4;
   const RunRecord run = run_clear(cell, rc);
   EXPECT_EQ(run.end, RunEnd::kFailureCap);
-  EXPECT_EQ(run.attempts.size(), 4u);
+  ASSERT_EQ(run.attempts.size(), 4u);
+  EXPECT_EQ(run.attempts[0].outcome, Outcome::kClosedOnNothing);
+  EXPECT_TRUE(run.attempts[0].executed);
   const RunMetrics m = metrics(run);
   EXPECT_FALSE(m.cleared);
+  EXPECT_EQ(m.attempts, 4);
   EXPECT_EQ(m.mt, rc.limits.attempt_cap(3));  // not cleared: MT is the cap
+}
+
+TEST(Run, APlanWithNoExecutableGraspIsNotATrialAndEnoughOfThemEndTheRun) {
+  FakeCell fake(3);
+  fake.reach = false;  // every grasp fails the checks before the arm moves
+  Cell cell = fake.cell();
+  RunConfig rc;
+  rc.limits.max_consecutive_failures = 4;
+  const RunRecord run = run_clear(cell, rc);
+  EXPECT_EQ(run.end, RunEnd::kNoExecutableGrasp);
+  ASSERT_EQ(run.attempts.size(), 4u);  // logged, each with a fresh image and seed
+  EXPECT_EQ(fake.captures, 4);
+  EXPECT_NE(run.attempts[0].seed, run.attempts[1].seed);
+  for (const auto& a : run.attempts) {
+    EXPECT_EQ(a.outcome, Outcome::kUnreachable);
+    EXPECT_FALSE(a.executed);
+  }
+  EXPECT_EQ(fake.moves, 0);
+  const RunMetrics m = metrics(run);
+  EXPECT_EQ(m.attempts, 0);
+  EXPECT_EQ(m.op, 0);
+  EXPECT_EQ(m.mt, rc.limits.attempt_cap(3));
+  EXPECT_EQ(m.alpha, 0.0);  // the objects left still count against it
+
+  // Counted as trials (binpick before 0.2): the same attempts are failed
+  // trials and the failure cap ends the run.
+  FakeCell old(3);
+  old.reach = false;
+  Cell old_cell = old.cell();
+  rc.limits.count_unexecuted = true;
+  const RunRecord counted = run_clear(old_cell, rc);
+  EXPECT_EQ(counted.end, RunEnd::kFailureCap);
+  EXPECT_EQ(metrics(counted).attempts, 4);
+}
+
+TEST(Metrics, OnlyTrialsFillTheFirstNoTAttempts) {
+  RunRecord run;
+  run.objects = 2;
+  AttemptRecord idle;
+  idle.outcome = Outcome::kWallCollision;
+  idle.executed = false;
+  AttemptRecord picked;
+  picked.outcome = Outcome::kSuccess;
+  run.attempts = {idle, idle, picked, picked};
+  RunMetrics m = metrics(run);
+  EXPECT_EQ(m.attempts, 2);
+  EXPECT_EQ(m.op, 2);
+  EXPECT_EQ(m.mt, 2);
+  EXPECT_NEAR(m.alpha, 1.0, 1e-12);
+  EXPECT_NEAR(m.beta, 1.0, 1e-12);
+  run.limits.count_unexecuted = true;
+  m = metrics(run);
+  EXPECT_EQ(m.attempts, 4);
+  EXPECT_EQ(m.op, 0);  // the two successes come after the first NoT = 2 attempts
+  EXPECT_NEAR(m.beta, 0.5, 1e-12);
 }
 
 TEST(KPolicy, DrawsFromTheRangeOrCountsTheObjects) {

@@ -116,8 +116,8 @@ TEST(AttemptsCsv, StartsWithProvenanceThenTheColumns) {
   EXPECT_EQ(lines[1], R"(# configuration: {"experiments":[{"name":"t1","seed":42}]})");
   EXPECT_EQ(lines[2],
             "experiment,planner,repeat,scene_seed,attempt,seed,outcome,reason,target,object,rank,score,grasp_x_m,grasp_y_m,"
-            "grasp_z_m,yaw_rad,opening_m,knocked_out,remaining,plan_ms,render_ms,attempt_ms,sim_time_s");
-  EXPECT_EQ(lines[3], "t1,gdi,0,1000,1,78,success,,,box_1,0,0.9877,0.123457,0.000000,0.050000,1.570796,0.085000,0,1,"
+            "grasp_z_m,yaw_rad,opening_m,knocked_out,remaining,trial,plan_ms,render_ms,attempt_ms,sim_time_s");
+  EXPECT_EQ(lines[3], "t1,gdi,0,1000,1,78,success,,,box_1,0,0.9877,0.123457,0.000000,0.050000,1.570796,0.085000,0,1,1,"
                       "12.3,9.5,1500.1,4.250");
 }
 
@@ -206,9 +206,9 @@ TEST(Fingerprint, LeavesOutTimingAndProvenance) {
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_EQ(lines[0],
             "experiment,planner,repeat,scene_seed,attempt,seed,outcome,reason,target,object,rank,score,grasp_x_m,grasp_y_m,"
-            "grasp_z_m,yaw_rad,opening_m,knocked_out,remaining,sim_time_s");
+            "grasp_z_m,yaw_rad,opening_m,knocked_out,remaining,trial,sim_time_s");
   EXPECT_EQ(lines[2], "t1,gdi,0,1000,2,79,slipped,lost while lifting,,,0,0.9877,0.123457,0.000000,0.050000,1.570796,"
-                      "0.085000,0,1,4.250");
+                      "0.085000,0,1,1,4.250");
   // A different outcome changes it.
   b.attempts[1].outcome = Outcome::kCollision;
   EXPECT_NE(attempts_fingerprint({a}), attempts_fingerprint({b}));
@@ -389,17 +389,33 @@ TEST(TablesMarkdown, TableThreeComparesPlannersWithThePaper) {
 TEST(TablesMarkdown, FailureReasonsCountOutcomesPerPlannerAndArrangement) {
   const auto rows = table_rows(tables_markdown(provenance(), paper_experiments()), "## Failure reasons");
   ASSERT_FALSE(rows.empty());
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"Planner", "Arrangement", "runs", "attempts", "success",
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"Planner", "Arrangement", "runs", "attempts", "(not trials)", "success",
                                                "(landed outside)", "no_grasp", "unreachable", "wall_collision", "collision", "closed_on_nothing",
                                                "slipped", "dropped_outside", "error"}));
   EXPECT_EQ(find_row(rows, "random", "clutter"),
-            (std::vector<std::string>{"random", "clutter", "1", "5", "1", "0", "4", "0", "0", "0", "0", "0", "0", "0"}));
+            (std::vector<std::string>{"random", "clutter", "1", "5", "0", "1", "0", "4", "0", "0", "0", "0", "0", "0", "0"}));
   EXPECT_EQ(find_row(rows, "random", "separated"),
-            (std::vector<std::string>{"random", "separated", "1", "5", "4", "1", "0", "0", "0", "0", "1", "0", "0", "0"}));
+            (std::vector<std::string>{"random", "separated", "1", "5", "0", "4", "1", "0", "0", "0", "0", "1", "0", "0", "0"}));
   // gdi in clutter: Table I's 4 runs (5 + 7 + 6 + 2 attempts: 16 successes,
   // 3 slips, 1 error) and Table III's run (4 successes).
   EXPECT_EQ(find_row(rows, "gdi", "clutter"),
-            (std::vector<std::string>{"gdi", "clutter", "5", "24", "20", "0", "0", "0", "0", "0", "0", "3", "0", "1"}));
+            (std::vector<std::string>{"gdi", "clutter", "5", "24", "0", "20", "0", "0", "0", "0", "0", "0", "3", "0", "1"}));
+
+  // Plans with no executable grasp are counted apart (and are not trials
+  // unless the run's limits count them).
+  auto experiments = paper_experiments();
+  int idle = 0;
+  for (auto& e : experiments)
+    for (auto& run : e.runs)
+      if (run.planner == "random" && e.arrangement == "clutter")
+        for (auto& a : run.attempts)
+          if (a.outcome == Outcome::kNoGrasp) {
+            a.executed = false;
+            ++idle;
+          }
+  ASSERT_EQ(idle, 4);
+  const auto marked = table_rows(tables_markdown(provenance(), experiments), "## Failure reasons");
+  EXPECT_EQ(find_row(marked, "random", "clutter")[4], "4");
 }
 
 TEST(TablesMarkdown, ColumnsArePaddedToOneWidth) {

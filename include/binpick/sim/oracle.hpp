@@ -4,7 +4,7 @@
 // takes a top-down grasp across the narrowest horizontal extent of the
 // object's part above the fingertips that the stroke holds (trying wider extents when the fingers would land on
 // something), centred on that extent along the closing direction and on the
-// centre of mass across it, the pads at the height of the centre of mass
+// centre of mass across it, the pads at the height of the centre of mass (or, where the neighbours leave no room there, shallower)
 // within the fingers' reach. It opens the fingers only as wide as the object
 // needs (the attempt's opening rule, see OracleConfig). A grasp whose
 // fingers' or palm's swept footprint meets any geometry (neighbours, the
@@ -48,6 +48,9 @@ struct OracleConfig {
   /// object blocked by another object (highest first): a finger may push a
   /// neighbour aside, as on a real cell. Never one blocked by the bin.
   bool offer_blocked = true;
+  /// Where the pads at the centre of mass would meet a neighbour, try them
+  /// shallower: half way to, then at, the attempt's minimum finger depth.
+  bool shallower = true;
   int angles = 36;                     ///< closing directions tried over half a turn (and those across the footprint's edges), [4, 360]
   void validate() const;
 };

@@ -54,13 +54,24 @@ struct AttemptRecord {
   double render_ms = 0.0;         ///< wall time of the depth frame
   double attempt_ms = 0.0;        ///< wall time of the whole attempt
   double sim_time_s = 0.0;        ///< simulated time of the attempt
+  /// Whether the arm moved to execute a grasp. A plan with no executable
+  /// grasp (no grasp, every grasp failing the checks before moving) moves
+  /// nothing: it is logged but, unless RunLimits says otherwise, not a trial.
+  bool executed = true;
   bool success() const { return outcome == Outcome::kSuccess; }
 };
 
 /// When a run stops.
 struct RunLimits {
-  int max_attempts = 0;              ///< 0: 2 x the objects spawned (+ 2); else [1, 1000]
-  int max_consecutive_failures = 5;  ///< [1, 1000]
+  int max_attempts = 0;              ///< trials; 0: 2 x the objects spawned (+ 2); else [1, 1000]
+  /// Failed trials in a row that end a run, and plans in a row with no
+  /// executable grasp that end it; [1, 1000].
+  int max_consecutive_failures = 5;
+  /// Count a plan with no executable grasp as a (failed) trial, as binpick
+  /// did before 0.2 (README: What a plan with no executable grasp counts as).
+  bool count_unexecuted = false;
+  /// Whether `a` is one of the run's trials.
+  bool is_trial(const AttemptRecord& a) const { return a.executed || count_unexecuted; }
   /// The cap for a run of `objects`: max_attempts, or 2 n + 2 when 0.
   int attempt_cap(int objects) const;
   /// Throws std::invalid_argument naming the field.
@@ -68,7 +79,7 @@ struct RunLimits {
 };
 
 /// Why a run stopped.
-enum class RunEnd { kCleared, kAttemptCap, kFailureCap, kError };
+enum class RunEnd { kCleared, kAttemptCap, kFailureCap, kNoExecutableGrasp, kError };
 const char* to_string(RunEnd end);
 
 /// One clear-the-bin run.
@@ -88,10 +99,11 @@ struct RunRecord {
 
 /// The paper's measures of one run, and the VGN/GIGA ones.
 ///   NoT   = objects spawned (the trials counted)
-///   OP    = successes within the first NoT attempts
-///   MT    = attempts to clear the task-space; the attempt cap when it did not clear
+///   OP    = successes within the first NoT trials
+///   MT    = trials to clear the task-space; the attempt cap when it did not clear
 ///   alpha = OP / NoT, beta = NoT / MT
-///   GSR   = successes / attempts, DR = objects picked / objects spawned
+///   GSR   = successes / trials, DR = objects picked / objects spawned
+/// Trials: the attempts RunLimits::is_trial counts (see AttemptRecord::executed).
 /// Ratios with a zero denominator are 0.
 struct RunMetrics {
   int not_ = 0;
@@ -100,7 +112,7 @@ struct RunMetrics {
   bool cleared = false;
   double alpha = 0.0;   ///< fraction, [0, 1]
   double beta = 0.0;    ///< fraction; above 1 when attempts knock objects out and the run clears in fewer than NoT
-  int attempts = 0;
+  int attempts = 0;     ///< trials
   int successes = 0;
   double gsr = 0.0;     ///< fraction
   double dr = 0.0;      ///< fraction

@@ -38,8 +38,9 @@ struct RunConfig {
 std::uint64_t attempt_seed(std::uint64_t seed, int n);
 
 /// Runs attempts on `cell` until the referee sees no object in the
-/// task-space, max attempts, max consecutive failures, or a simulation
-/// error. `on_attempt` sees each record as it is made; `on_plan` is passed to
+/// task-space, max attempts (trials), max consecutive failed trials, as many
+/// plans in a row with no executable grasp (when they are not trials, see
+/// RunLimits), or a simulation error. `on_attempt` sees each record as it is made; `on_plan` is passed to
 /// the first attempt only (stage pictures).
 RunRecord run_clear(Cell& cell, const RunConfig& config,
                     const std::function<void(const AttemptRecord&)>& on_attempt = {},
