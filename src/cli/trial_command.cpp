@@ -282,8 +282,7 @@ int run_and_write(std::vector<bench::Experiment> experiments, const TrialOptions
     for (const auto& in : inputs)
       for (const auto& r : in.runs)
         if (r.planner == "oracle") {
-          oracle[in.object].first +=
-              std::any_of(r.attempts.begin(), r.attempts.end(), [](const trial::AttemptRecord& a) { return a.success(); });
+          oracle[in.object].first += trial::any_success(r);
           ++oracle[in.object].second;
         }
     int met = 0;

@@ -122,6 +122,12 @@ RunMetrics metrics(const RunRecord& run) {
   return m;
 }
 
+bool any_success(const RunRecord& run) {
+  for (const AttemptRecord& a : run.attempts)
+    if (a.success()) return true;
+  return false;
+}
+
 RunMetrics metrics_from_counts(int not_, int op, int mt) {
   if (not_ < 0 || op < 0 || mt < 0) {
     throw std::invalid_argument("metrics_from_counts: NoT, OP and MT must not be negative");

@@ -687,9 +687,7 @@ std::string isolation_markdown(const ReportProvenance& provenance, const std::ve
     // attempt did (plans with no executable grasp may come before it).
     void add(const RunRecord& run) {
       ++attempts;
-      const bool picked = std::any_of(run.attempts.begin(), run.attempts.end(),
-                                      [](const AttemptRecord& a) { return a.success(); });
-      if (picked) ++successes;
+      if (any_success(run)) ++successes;
       else if (run.end == RunEnd::kError || run.attempts.empty()) ++failures["error"];
       else ++failures[to_string(run.attempts.back().outcome)];
     }

@@ -118,6 +118,8 @@ struct RunMetrics {
   double dr = 0.0;      ///< fraction
 };
 RunMetrics metrics(const RunRecord& run);
+/// Whether any attempt of `run` picked an object (a single-pose run: whether it picked its object).
+bool any_success(const RunRecord& run);
 /// The same from the raw counts (for the paper's own rows): NoT, OP, MT. The
 /// run is taken as cleared in MT attempts with min(NoT, MT) successes. Throws
 /// std::invalid_argument for negative counts or OP above NoT or MT.
