@@ -85,7 +85,10 @@ nlohmann::json Experiment::to_json() const {
   j["environment"] = scene.environment;
   j["arrangement"] = sim::to_string(scene.arrangement);
   j["objects"] = scene.objects;
-  if (scene.min_gap_m > 0) j["min_gap_m"] = scene.min_gap_m;  // only when set: older results echo without it
+  if (scene.arrangement == sim::Arrangement::kSeparated) {  // clutter does not use them
+    j["min_gap_m"] = scene.min_gap_m;
+    j["wall_gap_m"] = scene.wall_gap_m;
+  }
   j["pool"] = {{"names", scene.pool},
                {"max_middle_dimension_m", scene.max_middle_dimension_m},
                {"min_smallest_dimension_m", scene.min_smallest_dimension_m}};
@@ -120,7 +123,7 @@ Experiment read_experiment(const std::string& path) {
   }
   check_keys(path, "", root,
              {"name", "title", "table", "label", "environment", "arrangement", "objects", "planners", "repeats", "seed",
-              "paper", "k", "pool", "limits", "attempt", "sleep", "plan", "min_gap_m"});
+              "paper", "k", "pool", "limits", "attempt", "sleep", "plan", "min_gap_m", "wall_gap_m"});
   Experiment e;
   e.source = path;
   e.name = fs::path(path).stem().string();
@@ -140,6 +143,7 @@ Experiment read_experiment(const std::string& path) {
   }
   optional_field(root, "objects", e.scene.objects, [&](const YAML::Node& n) { return to_int(path, "objects", n); });
   optional_field(root, "min_gap_m", e.scene.min_gap_m, [&](const YAML::Node& n) { return to_double(path, "min_gap_m", n); });
+  optional_field(root, "wall_gap_m", e.scene.wall_gap_m, [&](const YAML::Node& n) { return to_double(path, "wall_gap_m", n); });
   if (root["planners"]) {
     const YAML::Node n = root["planners"];
     if (!n.IsSequence() || n.size() == 0) fail(path, "planners", n, "expected a list of planner names");
@@ -323,6 +327,7 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
           oc.opening_margin_m = rc.attempt.opening_margin_m;
           oc.floor_clearance_m = rc.attempt.floor_clearance_m;
           oc.min_finger_depth_m = rc.attempt.min_finger_depth_m;
+          oc.wall_clearance_m = rc.attempt.wall_clearance_m;
           truth = std::make_unique<sim::OraclePlanner>(*cell, oc);
         } else if (job.planner.true_segmentation) {
           truth = std::make_unique<sim::TrueSegmentationPlanner>(*cell);

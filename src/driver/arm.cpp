@@ -137,8 +137,10 @@ std::optional<robot::Joints> Arm::solve(const Eigen::Isometry3d& X_world_tcp, co
       config_.X_world_base.inverse() * X_world_tcp * config_.X_tool0_tcp.inverse();
   const robot::IkResult result = robot::solve_ik(dh_, X_base_tool0, now[5]);
   robot::Joints weights;
-  weights << 4.0, 4.0, 4.0, 1.0, 1.0, 1.0;  // keep the shoulder and elbow branch, as SimArm does
-  return robot::nearest_solution(result, now, model_.limits(), weights);
+  weights << 4.0, 4.0, 4.0, 1.0, 1.0, 1.0;  // prefer the wrist's motion and keep the shoulder's branch, as SimArm does
+  const std::vector<robot::Joints> all = robot::ordered_solutions(dh_, result, now, model_.limits(), weights);
+  if (all.empty()) return std::nullopt;
+  return all.front();
 }
 
 std::optional<robot::Joints> Arm::solve(const Eigen::Isometry3d& X_world_tcp) const {

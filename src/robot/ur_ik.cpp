@@ -219,4 +219,25 @@ std::optional<Joints> nearest_solution(const IkResult& result, const Joints& cur
   return best;
 }
 
+int shoulder_branch(const UrDh& dh, const Joints& q) {
+  const Eigen::Isometry3d X = ur_forward(dh, q);
+  const Eigen::Vector3d wrist = X.translation() - dh.d6 * X.linear().col(2);
+  const double reach = std::cos(q[0]) * wrist.x() + std::sin(q[0]) * wrist.y();
+  return reach > 1e-3 ? 1 : reach < -1e-3 ? -1 : 0;
+}
+
+std::vector<Joints> ordered_solutions(const UrDh& dh, const IkResult& result, const Joints& current,
+                                      const std::array<JointLimits, kNumJoints>& limits,
+                                      const Joints& weights) {
+  std::vector<Joints> out = within_limits(result, current, limits).solutions;
+  const int branch = shoulder_branch(dh, current);
+  auto other_branch = [&](const Joints& q) { return branch * shoulder_branch(dh, q) < 0; };
+  auto distance = [&](const Joints& q) { return (weights.array() * (q - current).array().square()).sum(); };
+  std::stable_sort(out.begin(), out.end(), [&](const Joints& a, const Joints& b) {
+    const bool oa = other_branch(a), ob = other_branch(b);
+    return oa != ob ? ob : distance(a) < distance(b);
+  });
+  return out;
+}
+
 }  // namespace binpick::robot

@@ -85,21 +85,30 @@ void SimArm::set_joints(const robot::Joints& q) {
   mj_forward(m_, d_);
 }
 
+void SimArm::put_joints(mjData* data, const robot::Joints& q) const {
+  for (int i = 0; i < robot::kNumJoints; ++i) data->qpos[joint_qpos_[i]] = q[i];
+}
+
 void SimArm::set_target(const robot::Joints& q, const robot::Joints& qdot) {
   for (int i = 0; i < robot::kNumJoints; ++i) d_->ctrl[actuator_[i]] = q[i] + lead_s_[i] * qdot[i];
 }
 
 Eigen::Isometry3d SimArm::tcp() const { return site_pose(m_, d_, tcp_site_); }
 
-std::optional<robot::Joints> SimArm::solve(const Eigen::Isometry3d& X_world_tcp) const {
+std::vector<robot::Joints> SimArm::solutions(const Eigen::Isometry3d& X_world_tcp) const {
   const Eigen::Isometry3d X_base_tool0 = X_world_base_.inverse() * X_world_tcp * X_tool0_tcp_.inverse();
   const robot::Joints now = joints();
-  const robot::IkResult result = robot::solve_ik(dh_, X_base_tool0, now[5]);
-  // Moving the big joints costs more than moving the wrist, so the nearest
-  // solution keeps the shoulder and elbow branch.
+  // Moving the big joints costs more than moving the wrist; the shoulder
+  // keeps its branch.
   robot::Joints weights;
   weights << 4.0, 4.0, 4.0, 1.0, 1.0, 1.0;
-  return robot::nearest_solution(result, now, arm_.limits(), weights);
+  return robot::ordered_solutions(dh_, robot::solve_ik(dh_, X_base_tool0, now[5]), now, arm_.limits(), weights);
+}
+
+std::optional<robot::Joints> SimArm::solve(const Eigen::Isometry3d& X_world_tcp) const {
+  const std::vector<robot::Joints> all = solutions(X_world_tcp);
+  if (all.empty()) return std::nullopt;
+  return all.front();
 }
 
 void SimArm::step() {

@@ -169,6 +169,7 @@ void OracleConfig::validate() const {
   check_range("oracle.clearance_m", clearance_m, 0.0, 0.05);
   check_range("oracle.floor_clearance_m", floor_clearance_m, 0.0, 0.1);
   check_range("oracle.min_finger_depth_m", min_finger_depth_m, 0.0, 0.1);
+  check_range("oracle.wall_clearance_m", wall_clearance_m, 0.0, 0.1);
   detail::check_int_range("oracle.angles", angles, 4, 360);
 }
 
@@ -318,6 +319,24 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
         const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[shapes_[i].geom]);
         out.blocker = std::string(finger ? "a finger" : "the palm or the coupling") + " on " + (body ? body : "the cell");
         out.by_cell = shapes_[i].object < 0;
+      }
+    }
+    // The attempt refuses a grasp below the rim whose fingers come nearer
+    // the walls than its clearance (trial::footprint_clear, with the
+    // fingers' outer faces): so does the oracle, for the fingers' corners.
+    if (out.blocker.empty() && ws.walls && tcp_z < ws.floor_z_m + ws.wall_height_m) {
+      const Vec2 lo = ws.task_centre_m.head<2>() - ws.task_half_extent_m + Vec2::Constant(config_.wall_clearance_m);
+      const Vec2 hi = ws.task_centre_m.head<2>() + ws.task_half_extent_m - Vec2::Constant(config_.wall_clearance_m);
+      for (const Rect& f : fingers) {
+        const Vec2 fv(-f.u.y(), f.u.x());
+        for (const double su : {-1.0, 1.0})
+          for (const double sv : {-1.0, 1.0}) {
+            const Vec2 corner = f.centre + su * f.half_u * f.u + sv * f.half_v * fv;
+            if ((corner.array() < lo.array()).any() || (corner.array() > hi.array()).any()) {
+              out.blocker = "a finger within the attempt's wall clearance";
+              out.by_cell = true;
+            }
+          }
       }
     }
 

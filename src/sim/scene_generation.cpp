@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <numeric>
 #include <sstream>
 
 #include "binpick/objects/mesh.hpp"
@@ -91,20 +92,27 @@ bool inside(const Rect& r, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi)
   return true;
 }
 
-// Separated: natural pose, random yaw, footprints `min_gap` apart; when
-// they do not all fit, the gap is halved twice and then dropped, and then the
-// footprints are shrunk in 4% steps (to 80%), so that in a full task-space
-// objects touch now and then, as in the paper's "placed separately in random
-// pose, even sometimes in overlapping situations".
+// Separated: natural pose, random yaw, footprints `min_gap` apart and
+// `wall_gap` inside the task-space's edges; when they do not all fit, the
+// gap is halved twice and then dropped, and then the footprints are shrunk
+// in 4% steps (to 80%), so that in a full task-space objects touch now and
+// then, as in the paper's "placed separately in random pose, even sometimes
+// in overlapping situations".
 void place_separated(std::vector<ObjectPlacement>& objs, const std::vector<Footprint>& fp, const Eigen::Vector2d& half,
-                     double min_gap, detail::Rng& rng) {
-  const Eigen::Vector2d lo = kCentre - half + Eigen::Vector2d::Constant(0.005);
-  const Eigen::Vector2d hi = kCentre + half - Eigen::Vector2d::Constant(0.005);
+                     double min_gap, double wall_gap, detail::Rng& rng) {
+  const Eigen::Vector2d lo = kCentre - half + Eigen::Vector2d::Constant(wall_gap);
+  const Eigen::Vector2d hi = kCentre + half - Eigen::Vector2d::Constant(wall_gap);
   // One try at placing them all, each footprint scaled and grown by half
   // the gap (inside the walls as it is).
+  // The largest footprints first: the small ones fit the room left between
+  // them, where placed last the large ones often find none.
+  std::vector<std::size_t> order(objs.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  auto area = [&](std::size_t i) { return (fp[i].hi - fp[i].lo).prod(); };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return area(a) > area(b); });
   auto place_all = [&](double scale, double gap) {
     std::vector<Rect> placed;
-    for (std::size_t i = 0; i < objs.size(); ++i) {
+    for (const std::size_t i : order) {
       bool found = false;
       for (int tries = 0; tries < 400 && !found; ++tries) {
         const Eigen::Vector2d c(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()));
@@ -208,6 +216,7 @@ void SceneGenConfig::validate() const {
   detail::check_int_range("scene.max_tries", max_tries, 1, 100);
   detail::check_range("scene.drop_spread", drop_spread, 0.0, 1.0, true);
   detail::check_range("scene.min_gap_m", min_gap_m, 0.0, 0.1);
+  detail::check_range("scene.wall_gap_m", wall_gap_m, 0.0, 0.1);
   detail::check_range("scene.max_middle_dimension_m", max_middle_dimension_m, 0.0, 10.0);
   detail::check_range("scene.min_smallest_dimension_m", min_smallest_dimension_m, 0.0, 10.0);
 }
@@ -263,7 +272,7 @@ std::unique_ptr<TrialCell> generate_once(const SceneGenConfig& config, const obj
   if (config.arrangement == Arrangement::kClutter) {
     for (std::size_t i = 0; i < spec.objects.size(); ++i) spec.objects[i].position_m = parking(i);
   } else {
-    place_separated(spec.objects, fp, half, config.min_gap_m, rng);
+    place_separated(spec.objects, fp, half, config.min_gap_m, config.wall_gap_m, rng);
   }
 
   TrialCellConfig cc = cell_config;

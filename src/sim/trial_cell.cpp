@@ -276,8 +276,60 @@ trial::DepthFrame TrialCell::capture() {
 
 bool TrialCell::reachable(const Eigen::Isometry3d& X_world_tcp) const { return arm_->solve(X_world_tcp).has_value(); }
 
+std::string TrialCell::cell_hit(const robot::Joints& q) const {
+  // The arm at q in the second mjData (data_ stays as it is, see view()),
+  // its deepest contact with the environment's geoms; the objects are left
+  // out, as a real cell's collision model does not know where they are, and
+  // so are the fingers, which are not yet opened as they will be (the
+  // attempt's footprint check is theirs).
+  const mjModel* m = model_.get();
+  mjData* v = view_.get();
+  std::copy(data_->qpos, data_->qpos + m->nq, v->qpos);
+  arm_->put_joints(v, q);
+  mj_kinematics(m, v);
+  mj_collision(m, v);
+  std::string out;
+  double deepest = 0.0;
+  for (int i = 0; i < v->ncon; ++i) {
+    const mjContact& c = v->contact[i];
+    const Part a = geom_part_[static_cast<std::size_t>(c.geom1)], b = geom_part_[static_cast<std::size_t>(c.geom2)];
+    const bool robot_a = a == Part::kArm || a == Part::kGripper;
+    const bool robot_b = b == Part::kArm || b == Part::kGripper;
+    if (robot_a == robot_b || (robot_a ? b : a) != Part::kEnvironment || c.dist >= -deepest) continue;
+    deepest = -c.dist;
+    const char* mine = mj_id2name(m, mjOBJ_GEOM, robot_a ? c.geom1 : c.geom2);
+    const char* other = mj_id2name(m, mjOBJ_GEOM, robot_a ? c.geom2 : c.geom1);
+    out = std::string(mine ? mine : "the gripper") + " in " + (other ? other : "the cell") + ", " +
+          fixed(1000.0 * deepest, 0) + " mm";
+  }
+  return out;
+}
+
+std::optional<robot::Joints> TrialCell::clear_solution(const Eigen::Isometry3d& X_world_tcp, std::string* hit) const {
+  // The nearest joint solution that keeps the arm out of the bin and the
+  // table (the nearest one can swing the shoulder round so that the upper
+  // arm goes through the bin's near wall), as a real cell's planner with
+  // its model of the cell would choose.
+  const std::vector<robot::Joints> all = arm_->solutions(X_world_tcp);
+  std::string first;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const std::string h = cell_hit(all[i]);
+    if (h.empty()) return all[i];
+    if (i == 0) first = h;
+  }
+  if (hit) *hit = first;
+  return std::nullopt;
+}
+
+std::string TrialCell::meets_cell(const Eigen::Isometry3d& X_world_tcp) const {
+  std::string hit;
+  clear_solution(X_world_tcp, &hit);
+  return hit;
+}
+
 trial::MotionStatus TrialCell::move_to(const Eigen::Isometry3d& X_world_tcp) {
-  const auto q = arm_->solve(X_world_tcp);
+  std::optional<robot::Joints> q = clear_solution(X_world_tcp, nullptr);
+  if (!q) q = arm_->solve(X_world_tcp);
   if (!q) return trial::MotionStatus::kUnreachable;
   arm_->move_to(*q, config_.limits, [this] { after_step(); });
   wait_still();

@@ -227,6 +227,12 @@ AttemptRecord run_attempt(Cell& cell, const AttemptPlan& attempt_plan, const Att
     } else if (!cell.arm->reachable(m.grasp)) {
       o = Outcome::kUnreachable;
       reason = "no joint solution at the grasp " + format_m(m.grasp.translation());
+    } else if (const std::string hit = cell.arm->meets_cell(m.pre_grasp); !hit.empty()) {
+      o = Outcome::kUnreachable;
+      reason = "every joint solution above the grasp puts the arm in the cell: " + hit;
+    } else if (const std::string hit_low = cell.arm->meets_cell(m.grasp); !hit_low.empty()) {
+      o = Outcome::kUnreachable;
+      reason = "every joint solution at the grasp puts the arm in the cell: " + hit_low;
     }
     if (o == Outcome::kSuccess) {
       chosen = &candidate;

@@ -519,6 +519,8 @@ TEST_F(Cli, TrialRejectsBadExperimentsAndWritesNothing) {
   expect_bad_input("trial --experiment " + path("sleepkey.yaml"), "sleepkey.yaml", "sleep.enable");
   write("gap.yaml", experiment_yaml("gap", "min_gap_m: 0.5\n"));
   expect_bad_input("trial --experiment " + path("gap.yaml"), "gap.yaml", "min_gap_m");
+  write("wallgap.yaml", experiment_yaml("wallgap", "wall_gap_m: -0.01\n"));
+  expect_bad_input("trial --experiment " + path("wallgap.yaml"), "wallgap.yaml", "wall_gap_m");
 }
 
 TEST_F(Cli, ObjectsTryRunsAnImportedMesh) {

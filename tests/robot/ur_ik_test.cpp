@@ -362,3 +362,44 @@ TEST(UrIk, OutsideLimits) {
   EXPECT_EQ(binpick::robot::within_limits(none, q, limits).status, IkStatus::kUnreachable);
   EXPECT_FALSE(binpick::robot::nearest_solution(none, q, ur5.limits()).has_value());
 }
+
+// Near the base the other shoulder branch can be the nearest solution by
+// joint distance even with the big joints weighted: from the cell's ready
+// pose to 0.30 m above the bin's corner nearest the base, the nearest swings
+// the shoulder round (q2 -3.01 rad: the upper arm down through the bin's
+// near wall, seen in the simulated cell). ordered_solutions keeps the
+// branch and the pose; on random targets it agrees with nearest_solution
+// whenever the nearest is in the current branch.
+TEST(UrIk, OrderedSolutionsKeepTheShouldersBranch) {
+  const ArmModel ur5 = load_ur5();
+  const Limits& limits = ur5.limits();
+  const UrDh dh;
+  const Joints weights = (Joints() << 4.0, 4.0, 4.0, 1.0, 1.0, 1.0).finished();
+  const Joints ready = (Joints() << 4.309296, -1.193975, 1.352807, -1.729641, -1.570790, 1.167702).finished();
+  const Joints swung = (Joints() << 5.906519, -3.014082, 1.316379, 0.126906, -1.570796, 2.014130).finished();
+  ASSERT_NE(binpick::robot::shoulder_branch(dh, ready), 0);
+  ASSERT_EQ(binpick::robot::shoulder_branch(dh, swung), -binpick::robot::shoulder_branch(dh, ready));
+  const Eigen::Isometry3d X = binpick::robot::ur_forward(dh, swung);
+  const IkResult r = binpick::robot::solve_ik(dh, X, ready[5]);
+  const auto nearest = binpick::robot::nearest_solution(r, ready, limits, weights);
+  ASSERT_TRUE(nearest.has_value());
+  EXPECT_LT((*nearest - swung).cwiseAbs().maxCoeff(), 1e-6);  // the nearest is the swung one
+  const std::vector<Joints> ordered = binpick::robot::ordered_solutions(dh, r, ready, limits, weights);
+  ASSERT_FALSE(ordered.empty());
+  EXPECT_EQ(binpick::robot::shoulder_branch(dh, ordered.front()), binpick::robot::shoulder_branch(dh, ready));
+  EXPECT_LT((binpick::robot::ur_forward(dh, ordered.front()).matrix() - X.matrix()).cwiseAbs().maxCoeff(), 1e-9);
+
+  std::mt19937_64 rng(4242);
+  int same = 0;
+  for (int n = 0; n < 300; ++n) {
+    const Joints current = random_within(rng, limits);
+    const IkResult t = binpick::robot::solve_ik(dh, ur5.forward(random_within(rng, limits)), current[5]);
+    const auto best = binpick::robot::nearest_solution(t, current, limits, weights);
+    const std::vector<Joints> all = binpick::robot::ordered_solutions(dh, t, current, limits, weights);
+    ASSERT_EQ(best.has_value(), !all.empty());
+    if (!best || binpick::robot::shoulder_branch(dh, *best) * binpick::robot::shoulder_branch(dh, current) < 0) continue;
+    ++same;
+    EXPECT_LT((*best - all.front()).cwiseAbs().maxCoeff(), 1e-12);
+  }
+  EXPECT_GT(same, 100);
+}

@@ -79,6 +79,122 @@ TEST(SceneGeneration, SeparatedObjectsKeepTheirGap) {
   EXPECT_THROW(c.validate(), std::invalid_argument);
 }
 
+// Objects (of 15 in the bin) that touch another, and the least distance of
+// any object's mesh from the task-space's edges (the bin's inner walls).
+struct Separation {
+  int touching = 0;
+  double nearest_wall_m = 1e9;
+};
+Separation separation(const sim::TrialCell& cell) {
+  const mjModel* m = cell.model();
+  const mjData* d = cell.data();
+  std::vector<char> touches(cell.object_bodies().size(), 0);
+  for (int i = 0; i < d->ncon; ++i) {
+    const int a = cell.geom_object(d->contact[i].geom1), b = cell.geom_object(d->contact[i].geom2);
+    if (a >= 0 && b >= 0 && a != b) touches[static_cast<std::size_t>(a)] = touches[static_cast<std::size_t>(b)] = 1;
+  }
+  Separation s;
+  for (const char t : touches) s.touching += t;
+  const trial::Workspace& ws = cell.workspace();
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (cell.geom_object(g) < 0 || m->geom_type[g] != mjGEOM_MESH) continue;
+    const int mesh = m->geom_dataid[g];
+    for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
+      const float* x = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + v);
+      const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->geom_xmat + 9 * g);
+      const Eigen::Vector3d w = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g) + R * Eigen::Vector3d(x[0], x[1], x[2]);
+      const Eigen::Vector2d off = (w.head<2>() - ws.task_centre_m.head<2>()).cwiseAbs();
+      s.nearest_wall_m = std::min(s.nearest_wall_m, (ws.task_half_extent_m - off).minCoeff());
+    }
+  }
+  return s;
+}
+
+// 15 of the pool's objects in the bin: placed largest first, few touch (the
+// old order, smallest and largest at random, had 31 % touching on the Table
+// II scenes); asked to keep 30 mm from the walls, they do (less what they
+// slide while settling).
+TEST(SceneGeneration, SeparatedObjectsArePlacedLargestFirstAndKeepOffTheWalls) {
+  sim::SceneGenConfig c;
+  c.environment = "bin";
+  c.arrangement = sim::Arrangement::kSeparated;
+  c.objects = 15;
+  c.max_middle_dimension_m = 0.075;
+  c.min_smallest_dimension_m = 0.025;
+  int touching = 0, objects = 0;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    touching += separation(*sim::generate_scene(c, catalog(), seed, {})).touching;
+    objects += c.objects;
+  }
+  EXPECT_LE(touching, objects / 5) << touching << " of " << objects << " touch a neighbour";
+  c.objects = 8;
+  c.wall_gap_m = 0.03;
+  for (std::uint64_t seed : {1, 2}) EXPECT_GT(separation(*sim::generate_scene(c, catalog(), seed, {})).nearest_wall_m, 0.025) << seed;
+  c.wall_gap_m = 0.2;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+}
+
+// The arm checked against the cell before it moves. In the corner nearest
+// the base on the shoulder's side, 0.30 m up, the joint solution nearest the
+// ready pose (by joint distance) swings the shoulder round and puts the
+// upper arm through the bin's near wall (results at 61be78a: "upper_arm_link_1
+// on bin", 0.35 m above the grasp); the arm keeps its shoulder's branch
+// instead (robot::ordered_solutions), clear of the bin. A gripper in a wall
+// has no clear solution. The objects are not the cell's (a real cell's model
+// does not know them), and asking leaves the simulation as it was.
+int robot_in_environment(const sim::TrialCell& cell) {
+  int n = 0;
+  for (int i = 0; i < cell.data()->ncon; ++i) {
+    const mjContact& c = cell.data()->contact[i];
+    const bool r1 = cell.robot_geom(c.geom1), r2 = cell.robot_geom(c.geom2);
+    const bool e1 = !r1 && cell.geom_object(c.geom1) < 0, e2 = !r2 && cell.geom_object(c.geom2) < 0;
+    n += ((r1 && e2) || (r2 && e1)) && c.dist < 0;
+  }
+  return n;
+}
+
+TEST(TrialCell, TheArmMovesByAJointSolutionClearOfTheBin) {
+  sim::SceneGenConfig c;
+  c.environment = "bin";
+  c.objects = 3;
+  c.pool = kEasy;
+  auto cell = sim::generate_scene(c, catalog(), 4, {});
+  auto down_at = [](double x, double y, double z, double yaw) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+    X.translation() = Eigen::Vector3d(x, y, z);
+    return X;
+  };
+  const std::vector<double> before(cell->data()->qpos, cell->data()->qpos + cell->model()->nq);
+  EXPECT_EQ(cell->meets_cell(down_at(0.45, 0.0, 0.03, 0.3)), "");
+  const std::string fingers = cell->meets_cell(down_at(0.262, 0.0, 0.03, 0.0));
+  EXPECT_EQ(fingers.find("gripper_palm"), 0u) << fingers;  // the deepest: the palm, over the fingers
+  EXPECT_NE(fingers.find("bin_wall_near"), std::string::npos) << fingers;
+  // Where an object is: the arm would meet the object, not the cell.
+  const Eigen::Vector3d p = cell->objects()[0].position_m;
+  EXPECT_EQ(cell->meets_cell(down_at(p.x(), p.y(), p.z(), 0.0)), "");
+  for (int i = 0; i < cell->model()->nq; ++i) EXPECT_EQ(cell->data()->qpos[i], before[static_cast<std::size_t>(i)]) << i;
+
+  const Eigen::Isometry3d corner = down_at(0.31, -0.24, 0.30, -0.82);
+  EXPECT_EQ(cell->meets_cell(corner), "");
+  const std::vector<robot::Joints> all = cell->sim_arm().solutions(corner);
+  const robot::UrDh dh;
+  const int branch = robot::shoulder_branch(dh, cell->sim_arm().joints());
+  ASSERT_FALSE(all.empty());
+  EXPECT_EQ(robot::shoulder_branch(dh, all.front()), branch);
+  ASSERT_EQ(cell->move_to(corner), trial::MotionStatus::kDone);
+  EXPECT_LT((cell->tcp().translation() - corner.translation()).norm(), 0.005);
+  EXPECT_EQ(robot_in_environment(*cell), 0);
+  // The swung solution: the upper arm in the wall.
+  const auto swung = std::find_if(all.begin(), all.end(), [&](const robot::Joints& q) {
+    return robot::shoulder_branch(dh, q) == -branch && q[1] < -2.9;
+  });
+  ASSERT_NE(swung, all.end());
+  cell->sim_arm().set_joints(*swung);
+  EXPECT_GT(robot_in_environment(*cell), 0);
+}
+
 TEST(SceneGeneration, TheSameSeedGivesTheSameScene) {
   sim::SceneGenConfig c;
   c.objects = 4;

@@ -82,4 +82,17 @@ std::optional<Joints> nearest_solution(const IkResult& result, const Joints& cur
                                        const std::array<JointLimits, kNumJoints>& limits,
                                        const Joints& weights = Joints::Ones());
 
+/// The shoulder's branch in q (Hawkins's two solutions for q1): +1 when the wrist centre (frame
+/// 5's origin) lies along +x of frame 1 (cos q1, sin q1, 0) from the base axis, -1 when along -x,
+/// 0 when within 1 mm of the base's vertical through joint 2 (either branch).
+int shoulder_branch(const UrDh& dh, const Joints& q);
+
+/// The solutions of `result` unwrapped into `limits` (nearest `current`), those in `current`'s
+/// shoulder branch first, each group by the weighted distance of nearest_solution. Weighting
+/// the big joints alone does not keep the branch: near the base the other branch can be nearer,
+/// with the upper arm swung down through what is beside the robot.
+std::vector<Joints> ordered_solutions(const UrDh& dh, const IkResult& result, const Joints& current,
+                                      const std::array<JointLimits, kNumJoints>& limits,
+                                      const Joints& weights = Joints::Ones());
+
 }  // namespace binpick::robot

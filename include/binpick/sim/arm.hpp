@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <mujoco/mujoco.h>
@@ -38,6 +39,8 @@ class SimArm {
   robot::Joints joints() const;
   /// Puts the arm at q at rest and aims the servos there (no physics).
   void set_joints(const robot::Joints& q);
+  /// Writes q into another mjData's joint positions (of the same model).
+  void put_joints(mjData* data, const robot::Joints& q) const;
   /// The TCP (between the pads, z along the approach) in the world.
   Eigen::Isometry3d tcp() const;
   /// X_tool0_tcp, fixed by the gripper's geometry.
@@ -45,6 +48,9 @@ class SimArm {
   /// The joint angles that put the TCP at X_world_tcp, nearest the current
   /// ones within the limits; nullopt when unreachable.
   std::optional<robot::Joints> solve(const Eigen::Isometry3d& X_world_tcp) const;
+  /// Every joint solution for X_world_tcp within the limits, the nearest
+  /// (as solve() weighs them) first; empty when unreachable.
+  std::vector<robot::Joints> solutions(const Eigen::Isometry3d& X_world_tcp) const;
 
   /// Moves to q along a minimum-jerk path timed by `limits`, stepping the
   /// physics; `each_step` runs after every step.

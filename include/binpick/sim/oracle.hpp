@@ -44,6 +44,7 @@ struct OracleConfig {
   double clearance_m = 0.003;          ///< footprints are grown by this, [0, 0.05]
   double floor_clearance_m = 0.008;    ///< the TCP at least this above the floor (the attempt's rule), [0, 0.1]
   double min_finger_depth_m = 0.015;   ///< the TCP at least this below the object's top (the attempt's rule), [0, 0.1]
+  double wall_clearance_m = 0.005;     ///< in a bin, the fingers' footprints at least this inside the walls (the attempt's rule), [0, 0.1]
   /// When no object has a free grasp, offer the narrowest grasp of each
   /// object blocked by another object (highest first): a finger may push a
   /// neighbour aside, as on a real cell. Never one blocked by the bin.

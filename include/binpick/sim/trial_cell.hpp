@@ -103,6 +103,7 @@ class TrialCell final : public trial::DepthSource,
   trial::DepthFrame capture() override;
   // trial::Arm
   bool reachable(const Eigen::Isometry3d& X_world_tcp) const override;
+  std::string meets_cell(const Eigen::Isometry3d& X_world_tcp) const override;
   trial::MotionStatus move_to(const Eigen::Isometry3d& X_world_tcp) override;
   trial::MotionStatus move_linear(const Eigen::Isometry3d& X_world_tcp, double force_limit_n,
                                   trial::ContactReport* contact) override;
@@ -128,6 +129,12 @@ class TrialCell final : public trial::DepthSource,
   /// The pose now with its kinematics (all a picture needs), in view_;
   /// data_ is left untouched.
   mjData* view();
+  /// The arm at q against the cell's fixed geometry: what of it would be
+  /// in what, "" when clear (uses view_).
+  std::string cell_hit(const robot::Joints& q) const;
+  /// The nearest joint solution for X_world_tcp with the arm clear of the
+  /// cell; nullopt when none is, with the nearest's hit in `hit`.
+  std::optional<robot::Joints> clear_solution(const Eigen::Isometry3d& X_world_tcp, std::string* hit) const;
   void drive_gripper(double target_opening_m, double force_n);
   std::string contact_text(int contact) const;
   void wait_still();
@@ -180,10 +187,14 @@ struct SceneGenConfig {
   /// the whole task-space; the isolation table drops one object near the
   /// centre (0.25), so that it shows the object's resting poses, not a wall.
   double drop_spread = 1.0;
-  /// Separated: the footprints at least this far apart [m], [0, 0.1]; where
-  /// they do not all fit, halved (twice) and then 0, before the footprints
-  /// are shrunk. 0: 2 mm apart as before.
-  double min_gap_m = 0.0;
+  /// Separated: the footprints' rectangles at least this far apart [m],
+  /// [0, 0.1] (default: the paper's finger clearance, 2 cm); where they do
+  /// not all fit, halved (twice) and then 2 mm, before the rectangles are
+  /// shrunk. The largest are placed first.
+  double min_gap_m = 0.02;
+  /// Separated: the footprints at least this far inside the task-space's
+  /// edges (the bin's walls) [m], [0, 0.1].
+  double wall_gap_m = 0.005;
   /// Draw only objects whose middle dimension is at most this [m] (they fit
   /// the gripper in their resting pose); 0: no limit.
   double max_middle_dimension_m = 0.0;

@@ -61,6 +61,17 @@ class Arm {
   virtual ~Arm() = default;
   /// Whether X_world_tcp has a joint solution near the current joints.
   virtual bool reachable(const Eigen::Isometry3d& X_world_tcp) const = 0;
+  /// Empty when some joint solution for X_world_tcp keeps the arm and the
+  /// gripper's body out of the cell's fixed geometry (the bin, the table,
+  /// the stand: what a real cell's collision model holds, never the
+  /// objects; the fingers are the attempt's footprint check's),
+  /// or when the cell has no such model; otherwise what of the nearest
+  /// solution would be in what ("upper_arm_link_1 in bin_wall_near, 12 mm").
+  /// move_to() takes the nearest clear solution.
+  virtual std::string meets_cell(const Eigen::Isometry3d& X_world_tcp) const {
+    (void)X_world_tcp;
+    return {};
+  }
   /// Joint-space move to X_world_tcp (free motion through the air).
   virtual MotionStatus move_to(const Eigen::Isometry3d& X_world_tcp) = 0;
   /// Straight-line TCP move to X_world_tcp that stops when the contact force

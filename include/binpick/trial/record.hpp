@@ -17,7 +17,7 @@ namespace binpick::trial {
 enum class Outcome {
   kSuccess,          ///< carried out of the task-space and let go over the drop box
   kNoGrasp,          ///< the planner found no grasp
-  kUnreachable,      ///< no inverse-kinematics solution for a waypoint
+  kUnreachable,      ///< no inverse-kinematics solution for a waypoint, or the arm at the grasp would be in the cell
   kWallCollision,    ///< the gripper's footprint at the grasp would hit the bin walls (checked before moving)
   kCollision,        ///< the gripper hit the bin, the table or a pile it could not enter on the way down
   kClosedOnNothing,  ///< the fingers closed without an object between them
