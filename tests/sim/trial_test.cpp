@@ -49,38 +49,8 @@ TEST(SceneGeneration, ObjectsStartInTheTaskSpaceApartAndAtRest) {
   }
 }
 
-// Separated with a gap: 8 pool objects stand apart and stay apart (no
-// object touches another); without it, in a full task-space some touch.
-int touching_pairs(const sim::TrialCell& cell) {
-  int n = 0;
-  for (int i = 0; i < cell.data()->ncon; ++i) {
-    const mjContact& c = cell.data()->contact[i];
-    const int a = cell.geom_object(c.geom1), b = cell.geom_object(c.geom2);
-    n += a >= 0 && b >= 0 && a != b;
-  }
-  return n;
-}
-
-TEST(SceneGeneration, SeparatedObjectsKeepTheirGap) {
-  sim::SceneGenConfig c;
-  c.environment = "bin";
-  c.arrangement = sim::Arrangement::kSeparated;
-  c.objects = 8;
-  c.max_middle_dimension_m = 0.075;
-  c.min_smallest_dimension_m = 0.025;
-  c.min_gap_m = 0.02;
-  for (std::uint64_t seed : {1, 2, 3}) EXPECT_EQ(touching_pairs(*sim::generate_scene(c, catalog(), seed, {})), 0) << seed;
-  c.objects = 15;
-  c.min_gap_m = 0.0;
-  int touching = 0;
-  for (std::uint64_t seed : {1, 2, 3}) touching += touching_pairs(*sim::generate_scene(c, catalog(), seed, {}));
-  EXPECT_GT(touching, 0);
-  c.min_gap_m = 0.2;
-  EXPECT_THROW(c.validate(), std::invalid_argument);
-}
-
-// Objects (of 15 in the bin) that touch another, and the least distance of
-// any object's mesh from the task-space's edges (the bin's inner walls).
+// How many objects touch another, and the least distance of any object's
+// mesh from the task-space's edges (the bin's inner walls).
 struct Separation {
   int touching = 0;
   double nearest_wall_m = 1e9;
@@ -108,6 +78,26 @@ Separation separation(const sim::TrialCell& cell) {
     }
   }
   return s;
+}
+
+// Separated with a gap: 8 pool objects stand apart and stay apart (no
+// object touches another); without it, in a full task-space some touch.
+TEST(SceneGeneration, SeparatedObjectsKeepTheirGap) {
+  sim::SceneGenConfig c;
+  c.environment = "bin";
+  c.arrangement = sim::Arrangement::kSeparated;
+  c.objects = 8;
+  c.max_middle_dimension_m = 0.075;
+  c.min_smallest_dimension_m = 0.025;
+  c.min_gap_m = 0.02;
+  for (std::uint64_t seed : {1, 2, 3}) EXPECT_EQ(separation(*sim::generate_scene(c, catalog(), seed, {})).touching, 0) << seed;
+  c.objects = 15;
+  c.min_gap_m = 0.0;
+  int touching = 0;
+  for (std::uint64_t seed : {1, 2, 3}) touching += separation(*sim::generate_scene(c, catalog(), seed, {})).touching;
+  EXPECT_GT(touching, 0);
+  c.min_gap_m = 0.2;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
 }
 
 // 15 of the pool's objects in the bin: placed largest first, few touch (the
