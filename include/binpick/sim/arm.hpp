@@ -45,11 +45,13 @@ class SimArm {
   Eigen::Isometry3d tcp() const;
   /// X_tool0_tcp, fixed by the gripper's geometry.
   const Eigen::Isometry3d& tool0_to_tcp() const { return X_tool0_tcp_; }
-  /// The joint angles that put the TCP at X_world_tcp, nearest the current
-  /// ones within the limits; nullopt when unreachable.
+  /// The joint angles that put the TCP at X_world_tcp within the limits:
+  /// solutions().front(); nullopt when unreachable.
   std::optional<robot::Joints> solve(const Eigen::Isometry3d& X_world_tcp) const;
-  /// Every joint solution for X_world_tcp within the limits, the nearest
-  /// (as solve() weighs them) first; empty when unreachable.
+  /// Every joint solution for X_world_tcp within the limits, those in the
+  /// shoulder's current branch first, each group nearest the current joints
+  /// first (robot::ordered_solutions, the big joints weighted 4x); empty
+  /// when unreachable.
   std::vector<robot::Joints> solutions(const Eigen::Isometry3d& X_world_tcp) const;
 
   /// Moves to q along a minimum-jerk path timed by `limits`, stepping the
