@@ -80,15 +80,21 @@ Separation separation(const sim::TrialCell& cell) {
   return s;
 }
 
-// Separated with a gap: 8 pool objects stand apart and stay apart (no
-// object touches another); without it, in a full task-space some touch.
-TEST(SceneGeneration, SeparatedObjectsKeepTheirGap) {
+// A separated scene in the bin drawn from the experiments' pool.
+sim::SceneGenConfig separated_pool_in_bin(int objects) {
   sim::SceneGenConfig c;
   c.environment = "bin";
   c.arrangement = sim::Arrangement::kSeparated;
-  c.objects = 8;
+  c.objects = objects;
   c.max_middle_dimension_m = 0.075;
   c.min_smallest_dimension_m = 0.025;
+  return c;
+}
+
+// Separated with a gap: 8 pool objects stand apart and stay apart (no
+// object touches another); without it, in a full task-space some touch.
+TEST(SceneGeneration, SeparatedObjectsKeepTheirGap) {
+  sim::SceneGenConfig c = separated_pool_in_bin(8);
   c.min_gap_m = 0.02;
   for (std::uint64_t seed : {1, 2, 3}) EXPECT_EQ(separation(*sim::generate_scene(c, catalog(), seed, {})).touching, 0) << seed;
   c.objects = 15;
@@ -105,12 +111,7 @@ TEST(SceneGeneration, SeparatedObjectsKeepTheirGap) {
 // II scenes); asked to keep 30 mm from the walls, they do (less what they
 // slide while settling).
 TEST(SceneGeneration, SeparatedObjectsArePlacedLargestFirstAndKeepOffTheWalls) {
-  sim::SceneGenConfig c;
-  c.environment = "bin";
-  c.arrangement = sim::Arrangement::kSeparated;
-  c.objects = 15;
-  c.max_middle_dimension_m = 0.075;
-  c.min_smallest_dimension_m = 0.025;
+  sim::SceneGenConfig c = separated_pool_in_bin(15);
   int touching = 0, objects = 0;
   for (std::uint64_t seed : {1, 2, 3}) {
     touching += separation(*sim::generate_scene(c, catalog(), seed, {})).touching;
