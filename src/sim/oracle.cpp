@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <numeric>
+#include <optional>
 
 #include "core/validate.hpp"
 
@@ -151,6 +153,30 @@ bool overlaps(const std::vector<Vec2>& poly, const Rect& r) {
   return true;
 }
 
+// Where the line {p : v.p = c} (v normal to u) crosses a convex polygon
+// (counter-clockwise): the interval of u.p over the crossing; none where it
+// misses.
+std::optional<Vec2> slice(const std::vector<Vec2>& poly, const Vec2& u, double c) {
+  const Vec2 v(-u.y(), u.x());
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t i = 0; poly.size() >= 3 && i < poly.size(); ++i) {
+    const Vec2& a = poly[i];
+    const Vec2& b = poly[(i + 1) % poly.size()];
+    const double da = v.dot(a) - c, db = v.dot(b) - c;
+    if ((da < 0) == (db < 0) && da != 0) continue;
+    const double t = da == db ? 0.0 : da / (da - db);
+    const double s = u.dot(a + t * (b - a));
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  if (!(lo <= hi)) return std::nullopt;
+  return Vec2(lo, hi);
+}
+
+// An offset grasp keeps the object at least this share of its width at the
+// centre of mass between the pads.
+constexpr double kOffsetWidthShare = 0.9;
+
 }  // namespace
 
 void OracleConfig::validate() const {
@@ -170,6 +196,8 @@ void OracleConfig::validate() const {
   check_range("oracle.floor_clearance_m", floor_clearance_m, 0.0, 0.1);
   check_range("oracle.min_finger_depth_m", min_finger_depth_m, 0.0, 0.1);
   check_range("oracle.wall_clearance_m", wall_clearance_m, 0.0, 0.1);
+  check_range("oracle.max_offset_m", max_offset_m, 0.0, 0.1);
+  check_range("oracle.offset_step_m", offset_step_m, 0.0, 0.05, true);
   detail::check_int_range("oracle.angles", angles, 4, 360);
 }
 
@@ -251,6 +279,17 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
   // The fingertips go at most this far below an object's top.
   const double deepest = std::max(config_.min_finger_depth_m, config.gripper.max_finger_depth_m);
 
+  // Each shape's footprint above a height, the height rounded down to the
+  // millimetre (a footprint only grows downwards: rounding errs on the safe
+  // side), computed once per plan: the grasps tried share a few heights.
+  std::map<std::pair<std::size_t, long>, std::vector<Vec2>> footprints;
+  auto footprint = [&](std::size_t i, double z) -> const std::vector<Vec2>& {
+    const long mm = static_cast<long>(std::floor(z * 1000.0));
+    auto it = footprints.find({i, mm});
+    if (it == footprints.end()) it = footprints.emplace(std::make_pair(i, mm), footprint_above(world[i], static_cast<double>(mm) / 1000.0)).first;
+    return it->second;
+  };
+
   // A grasp of the target across a closing direction, with what blocks it.
   struct Try {
     Grasp grasp;
@@ -259,12 +298,15 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
   };
   // `shallow` in [0, 1]: from the centre-of-mass depth (0) to the shallowest
   // the attempt allows (1), for when the neighbours leave no room lower down.
-  auto try_grasp = [&](const Target& t, double angle, double span, double mid, double shallow, Try& out) -> bool {
+  // `along`: the grasp's offset from the centre of mass along the object
+  // (across the closing direction), `mid` its centre along the closing one.
+  auto try_grasp = [&](const Target& t, double angle, double span, double mid, double along, double shallow,
+                       Try& out) -> bool {
     const int b = bodies[static_cast<std::size_t>(t.index)];
     const Vec2 com(d->xipos[3 * b], d->xipos[3 * b + 1]);
     const Vec2 u(std::cos(angle), std::sin(angle));
     const Vec2 v(-u.y(), u.x());
-    const Vec2 centre = mid * u + v.dot(com) * v;
+    const Vec2 centre = mid * u + (v.dot(com) + along) * v;
     // The object's top between the fingers (a long object leaning on
     // something is lower at its middle than at its end): rays straight down
     // on a grid over the region the fingers close on.
@@ -312,10 +354,10 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
     out.by_cell = false;
     for (std::size_t i = 0; out.blocker.empty() && i < world.size(); ++i) {
       if (shape_top[i] < tip_z || (shape_centre[i] - centre).norm() > shape_radius[i] + reach) continue;
-      const auto tips = footprint_above(world[i], tip_z);
+      const auto& tips = footprint(i, tip_z);
       const bool finger = overlaps(tips, fingers[0]) || overlaps(tips, fingers[1]);
-      if (finger || overlaps(footprint_above(world[i], tip_z + config_.palm_above_tip_m), palm) ||
-          overlaps(footprint_above(world[i], tip_z + config_.coupling_above_tip_m), coupling)) {
+      if (finger || overlaps(footprint(i, tip_z + config_.palm_above_tip_m), palm) ||
+          overlaps(footprint(i, tip_z + config_.coupling_above_tip_m), coupling)) {
         const char* body = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[shapes_[i].geom]);
         out.blocker = std::string(finger ? "a finger" : "the palm or the coupling") + " on " + (body ? body : "the cell");
         out.by_cell = shapes_[i].object < 0;
@@ -418,18 +460,42 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
     // Every direction with the pads at the centre of mass first, then
     // shallower: a grasp of the object's top is less secure than one of its
     // middle, but it is a grasp where the neighbours leave no room lower down.
+    // In each direction the centre of mass first, then along the object
+    // away from it where a neighbour or a wall is in the way (see
+    // OracleConfig::max_offset_m).
+    const int b = bodies[static_cast<std::size_t>(t.index)];
+    const Vec2 com(d->xipos[3 * b], d->xipos[3 * b + 1]);
+    const int steps = static_cast<int>(std::floor(config_.max_offset_m / config_.offset_step_m + 1e-9));
     for (const double shallow : {0.0, 0.5, 1.0}) {
       if (shallow > 0.0 && !config_.shallower) break;
       for (const Candidate& c : candidates) {
-        if (!try_grasp(t, c.angle, c.span, c.mid, shallow, attempt)) continue;
-        if (!have_first) {
-          first = attempt;
-          have_first = true;
+        const Vec2 u(std::cos(c.angle), std::sin(c.angle));
+        const Vec2 v(-u.y(), u.x());
+        const std::optional<Vec2> at_com = slice(hull, u, v.dot(com));
+        for (int k = 0; k <= 2 * steps && !found; ++k) {
+          const double along = (k % 2 ? 1.0 : -1.0) * ((k + 1) / 2) * config_.offset_step_m;
+          double mid = c.mid;
+          if (k > 0) {
+            // The pads' whole width on the object, and the object as wide
+            // there as at the centre of mass (parallel sides, not a round
+            // object's flank).
+            const double w0 = at_com ? (*at_com)(1) - (*at_com)(0) : c.span;
+            const double vc = v.dot(com) + along;
+            const std::optional<Vec2> here = slice(hull, u, vc);
+            const std::optional<Vec2> lo = slice(hull, u, vc - config_.finger_half_width_m);
+            const std::optional<Vec2> hi = slice(hull, u, vc + config_.finger_half_width_m);
+            const auto wide = [&](const std::optional<Vec2>& s) { return s && (*s)(1) - (*s)(0) >= kOffsetWidthShare * w0; };
+            if (!wide(here) || !wide(lo) || !wide(hi)) continue;
+            mid = 0.5 * ((*here)(0) + (*here)(1));
+          }
+          if (!try_grasp(t, c.angle, c.span, mid, along, shallow, attempt)) continue;
+          if (!have_first) {
+            first = attempt;
+            have_first = true;
+          }
+          found = attempt.blocker.empty();
         }
-        if (attempt.blocker.empty()) {
-          found = true;
-          break;
-        }
+        if (found) break;
       }
       if (found) break;
     }

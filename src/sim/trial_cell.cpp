@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "binpick/objects/mesh.hpp"
@@ -500,20 +501,36 @@ std::vector<trial::ObjectView> TrialCell::objects() const {
 }
 
 std::string TrialCell::object_near(const Eigen::Vector3d& point) const {
-  // The object whose bounding sphere the point is deepest inside (or
-  // nearest to).
-  std::string best;
-  double best_gap = 0.05;  // further than 5 cm from every object: none
-  for (std::size_t i = 0; i < object_bodies_.size(); ++i) {
-    const int b = object_bodies_[i];
-    const Eigen::Vector3d c(data_->xipos[3 * b], data_->xipos[3 * b + 1], data_->xipos[3 * b + 2]);
-    const double gap = (c - point).norm() - object_radius_[i];
-    if (gap < best_gap) {
-      best_gap = gap;
-      best = spec_.objects[i].body_name;
+  // The object under the point: the highest object surface met by a ray
+  // straight down from 10 cm above it, or, where the point is beside every
+  // object (a grasp at an edge), by rays on rings 5, 10 and 20 mm around
+  // it. Not the nearest bounding sphere: a 28 cm bottle brush's sphere holds
+  // the grasps of its neighbours.
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  const mjtNum down[3] = {0, 0, -1};
+  for (const double r : {0.0, 0.005, 0.01, 0.02}) {
+    int best = -1;
+    double best_z = -std::numeric_limits<double>::infinity();
+    for (int k = 0; k < (r > 0.0 ? 8 : 1); ++k) {
+      const double a = M_PI / 4.0 * k;
+      const mjtNum from[3] = {point.x() + r * std::cos(a), point.y() + r * std::sin(a), point.z() + 0.1};
+      for (int g = 0; g < m->ngeom; ++g) {
+        const int object = geom_object(g);
+        if (object < 0) continue;
+        const mjtNum hit = m->geom_type[g] == mjGEOM_MESH
+                               ? mj_rayMesh(m, d, g, from, down)
+                               : mju_rayGeom(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_size + 3 * g, from,
+                                             down, m->geom_type[g]);
+        if (hit >= 0 && from[2] - hit > best_z) {
+          best_z = from[2] - hit;
+          best = object;
+        }
+      }
     }
+    if (best >= 0) return spec_.objects[static_cast<std::size_t>(best)].body_name;
   }
-  return best;
+  return "";
 }
 
 void TrialCell::wait(double seconds) {

@@ -4,6 +4,7 @@
 #include "binpick/objects/catalog.hpp"
 #include "binpick/sim/cell.hpp"
 #include "binpick/sim/oracle.hpp"
+#include "binpick/sim/scene_builder.hpp"
 #include "binpick/sim/true_segmentation.hpp"
 #include "binpick/trial/attempt.hpp"
 #include "binpick/trial/method.hpp"
@@ -153,6 +154,49 @@ TEST(Oracle, GraspsShallowerWhereTheNeighboursLeaveNoRoomLower) {
     EXPECT_GE(g.finger_depth_m, 0.015 - 1e-9);
     EXPECT_LE(g.finger_depth_m, 0.04 + 1e-9);
   }
+}
+
+// A foil roll (298 x 52 mm, 0.45 kg) with a soap bar 12 mm beside its
+// middle: the fingers at its centre of mass would land on the soap, so the
+// oracle grasps the roll further along, where it is as wide, and lifts it.
+TEST(Oracle, GraspsALongObjectAwayFromItsCentreWhereANeighbourIsInTheWay) {
+  sim::SceneSpec spec;
+  spec.environment = "table";
+  spec.objects = {{"foil_roll", "foil_roll_00", {0.45, 0.0, 0.03}, Eigen::Quaterniond::Identity()},
+                  {"soap_bar", "soap_bar_01", {0.45, 0.068, 0.02}, Eigen::Quaterniond::Identity()}};
+  sim::TrialCell cell(spec, catalog(), {});
+  cell.wait(1.0);
+  const int roll = cell.object_bodies()[0];
+  const Eigen::Vector2d com(cell.data()->xipos[3 * roll], cell.data()->xipos[3 * roll + 1]);
+  PlanConfig plan = paper_plan();
+  plan.top_n = 100;
+  const auto frame = cell.capture();
+  auto roll_grasp = [&](const PlanResult& r) -> const Grasp* {
+    for (const Grasp& g : r.grasps)
+      if (cell.object_near(g.centre_world_m) == "foil_roll_00") return &g;
+    return nullptr;
+  };
+  sim::OracleConfig centred;
+  centred.max_offset_m = 0.0;
+  const PlanResult a = sim::OraclePlanner(cell, centred).plan(plan, frame, 0);
+  EXPECT_NE(a.reason.find("foil_roll_00: a finger on soap_bar_01"), std::string::npos) << a.reason;
+  sim::OracleConfig along;
+  along.max_offset_m = 0.06;
+  sim::OraclePlanner oracle(cell, along);
+  const PlanResult b = oracle.plan(plan, frame, 0);
+  const Grasp* g = roll_grasp(b);
+  ASSERT_NE(g, nullptr) << b.reason;
+  EXPECT_EQ(b.reason.find("blocked"), std::string::npos) << b.reason;
+  EXPECT_NEAR(g->opening_m, 0.052, 0.003);
+  EXPECT_NEAR(std::abs(g->closing_world.y()), 1.0, 0.05);  // across the roll
+  const double off = (g->centre_world_m.head<2>() - com).norm();
+  EXPECT_GE(off, 0.04);
+  EXPECT_LE(off, 0.06 + 1e-9);
+  trial::Cell c = cell.cell();
+  c.planner = &oracle;
+  const trial::AttemptRecord r = trial::run_attempt(c, {paper_plan(), 1, "oracle", {}, 0.0}, oracle_attempt(), 1);
+  EXPECT_EQ(r.outcome, trial::Outcome::kSuccess) << trial::to_string(r.outcome) << " " << r.reason;
+  EXPECT_EQ(r.object, "foil_roll_00");
 }
 
 TEST(Oracle, ConfigIsValidated) {

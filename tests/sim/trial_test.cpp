@@ -186,6 +186,28 @@ TEST(TrialCell, TheArmMovesByAJointSolutionClearOfTheBin) {
   EXPECT_GT(robot_in_environment(*cell), 0);
 }
 
+// The referee names the object under a grasp's centre, not the object whose
+// bounding sphere holds it: a soap bar beside a 28 cm bottle brush's middle
+// lies deep inside the brush's sphere.
+TEST(TrialCell, TheObjectAimedAtIsTheOneUnderThePoint) {
+  sim::SceneSpec spec;
+  spec.environment = "table";
+  spec.objects = {{"bottle_brush", "bottle_brush_00", {0.40, 0.0, 0.03}, Eigen::Quaterniond::Identity()},
+                  {"soap_bar", "soap_bar_01", {0.42, 0.065, 0.02}, Eigen::Quaterniond::Identity()}};
+  sim::TrialCell cell(spec, catalog(), {});
+  cell.wait(1.0);
+  auto com = [&](std::size_t i) {
+    const int b = cell.object_bodies()[i];
+    return Eigen::Vector3d(cell.data()->xipos[3 * b], cell.data()->xipos[3 * b + 1], cell.data()->xipos[3 * b + 2]);
+  };
+  ASSERT_LT((com(1) - com(0)).norm(), 0.08);  // well inside the brush's sphere
+  EXPECT_EQ(cell.object_near(com(0)), "bottle_brush_00");
+  EXPECT_EQ(cell.object_near(com(1)), "soap_bar_01");
+  EXPECT_EQ(cell.object_near(com(1) + Eigen::Vector3d(0.0, 0.0, 0.05)), "soap_bar_01");  // above it
+  EXPECT_EQ(cell.object_near(com(1) + Eigen::Vector3d(0.0, 0.042, 0.0)), "soap_bar_01");  // just beside its edge
+  EXPECT_EQ(cell.object_near(Eigen::Vector3d(0.60, -0.15, 0.01)), "");  // the bare table
+}
+
 TEST(SceneGeneration, TheSameSeedGivesTheSameScene) {
   sim::SceneGenConfig c;
   c.objects = 4;

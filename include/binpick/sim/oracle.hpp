@@ -52,6 +52,15 @@ struct OracleConfig {
   /// Where the pads at the centre of mass would meet a neighbour, try them
   /// shallower: half way to, then at, the attempt's minimum finger depth.
   bool shallower = true;
+  /// Where the fingers at the centre of mass would meet a neighbour or a
+  /// wall, grasp the object up to this far from it along the object (across
+  /// the closing direction), in offset_step_m steps, where it is as wide as
+  /// at the centre of mass. The weight's moment about the closing axis at
+  /// 40 mm, 0.16 N m for 0.4 kg, is a third of what the pads' torsional
+  /// friction holds at a 50 N squeeze (4 contacts x 0.005 m x 25 N). 0: the
+  /// centre of mass only.
+  double max_offset_m = 0.04;          ///< [0, 0.1]
+  double offset_step_m = 0.005;        ///< (0, 0.05]
   int angles = 36;                     ///< closing directions tried over half a turn (and those across the footprint's edges), [4, 360]
   void validate() const;
 };
