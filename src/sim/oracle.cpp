@@ -286,7 +286,8 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
   auto footprint = [&](std::size_t i, double z) -> const std::vector<Vec2>& {
     const long mm = static_cast<long>(std::floor(z * 1000.0));
     auto it = footprints.find({i, mm});
-    if (it == footprints.end()) it = footprints.emplace(std::make_pair(i, mm), footprint_above(world[i], static_cast<double>(mm) / 1000.0)).first;
+    if (it == footprints.end())
+      it = footprints.emplace(std::make_pair(i, mm), footprint_above(world[i], static_cast<double>(mm) / 1000.0)).first;
     return it->second;
   };
 
@@ -472,6 +473,7 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
         const Vec2 u(std::cos(c.angle), std::sin(c.angle));
         const Vec2 v(-u.y(), u.x());
         const std::optional<Vec2> at_com = slice(hull, u, v.dot(com));
+        const double w0 = at_com ? (*at_com)(1) - (*at_com)(0) : c.span;  // its width at the centre of mass
         for (int k = 0; k <= 2 * steps && !found; ++k) {
           const double along = (k % 2 ? 1.0 : -1.0) * ((k + 1) / 2) * config_.offset_step_m;
           double mid = c.mid;
@@ -479,12 +481,13 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
             // The pads' whole width on the object, and the object as wide
             // there as at the centre of mass (parallel sides, not a round
             // object's flank).
-            const double w0 = at_com ? (*at_com)(1) - (*at_com)(0) : c.span;
             const double vc = v.dot(com) + along;
             const std::optional<Vec2> here = slice(hull, u, vc);
             const std::optional<Vec2> lo = slice(hull, u, vc - config_.finger_half_width_m);
             const std::optional<Vec2> hi = slice(hull, u, vc + config_.finger_half_width_m);
-            const auto wide = [&](const std::optional<Vec2>& s) { return s && (*s)(1) - (*s)(0) >= kOffsetWidthShare * w0; };
+            const auto wide = [&](const std::optional<Vec2>& s) {
+              return s && (*s)(1) - (*s)(0) >= kOffsetWidthShare * w0;
+            };
             if (!wide(here) || !wide(lo) || !wide(hi)) continue;
             mid = 0.5 * ((*here)(0) + (*here)(1));
           }

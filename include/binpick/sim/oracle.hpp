@@ -4,7 +4,8 @@
 // takes a top-down grasp across the narrowest horizontal extent of the
 // object's part above the fingertips that the stroke holds (trying wider extents when the fingers would land on
 // something), centred on that extent along the closing direction and on the
-// centre of mass across it, the pads at the height of the centre of mass (or, where the neighbours leave no room there, shallower)
+// centre of mass across it (or, where a neighbour or a wall is in the way
+// there, up to 40 mm along the object), the pads at the height of the centre of mass (or, where the neighbours leave no room there, shallower)
 // within the fingers' reach. It opens the fingers only as wide as the object
 // needs (the attempt's opening rule, see OracleConfig). A grasp whose
 // fingers' or palm's swept footprint meets any geometry (neighbours, the

@@ -60,7 +60,7 @@ class Referee {
  public:
   virtual ~Referee() = default;
   virtual std::vector<ObjectView> objects() const = 0;
-  /// The object at (or nearest within a few cm of) a point in the world:
+  /// The object under a point in the world (or beside it, within 2 cm):
   /// what a grasp aimed at; "" when none.
   virtual std::string object_near(const Eigen::Vector3d& point_world) const = 0;
   /// Lets time pass with the arm still (objects settle, a released object falls).
