@@ -315,16 +315,9 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
     for (int i = -2; i <= 2; ++i) {
       for (int j = -1; j <= 1; ++j) {
         const Vec2 q = centre + (0.5 * span * i / 2.0) * u + (config_.finger_half_width_m * j) * v;
-        const mjtNum from[3] = {q.x(), q.y(), t.top + 0.1};
-        const mjtNum down[3] = {0, 0, -1};
+        const Eigen::Vector3d from(q.x(), q.y(), t.top + 0.1);
         for (std::size_t k = 0; k < shapes_.size(); ++k) {
-          if (shapes_[k].object != t.index) continue;
-          const int geom = shapes_[k].geom;
-          const mjtNum hit = m->geom_type[geom] == mjGEOM_MESH
-                                 ? mj_rayMesh(m, d, geom, from, down)
-                                 : mju_rayGeom(d->geom_xpos + 3 * geom, d->geom_xmat + 9 * geom, m->geom_size + 3 * geom,
-                                               from, down, m->geom_type[geom]);
-          if (hit >= 0) top = std::max(top, from[2] - hit);
+          if (shapes_[k].object == t.index) top = std::max(top, cell_.surface_below(shapes_[k].geom, from));
         }
       }
     }

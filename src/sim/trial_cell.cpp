@@ -500,30 +500,36 @@ std::vector<trial::ObjectView> TrialCell::objects() const {
   return views;
 }
 
+double TrialCell::surface_below(int geom, const Eigen::Vector3d& from) const {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  const mjtNum p[3] = {from.x(), from.y(), from.z()};
+  const mjtNum down[3] = {0, 0, -1};
+  const mjtNum hit = m->geom_type[geom] == mjGEOM_MESH
+                         ? mj_rayMesh(m, d, geom, p, down)
+                         : mju_rayGeom(d->geom_xpos + 3 * geom, d->geom_xmat + 9 * geom, m->geom_size + 3 * geom, p,
+                                       down, m->geom_type[geom]);
+  return hit >= 0 ? from.z() - hit : -std::numeric_limits<double>::infinity();
+}
+
 std::string TrialCell::object_near(const Eigen::Vector3d& point) const {
   // The object under the point: the highest object surface met by a ray
   // straight down from 10 cm above it, or, where the point is beside every
   // object (a grasp at an edge), by rays on rings 5, 10 and 20 mm around
   // it. Not the nearest bounding sphere: a 28 cm bottle brush's sphere holds
   // the grasps of its neighbours.
-  const mjModel* m = model_.get();
-  const mjData* d = data_.get();
-  const mjtNum down[3] = {0, 0, -1};
   for (const double r : {0.0, 0.005, 0.01, 0.02}) {
     int best = -1;
     double best_z = -std::numeric_limits<double>::infinity();
     for (int k = 0; k < (r > 0.0 ? 8 : 1); ++k) {
       const double a = M_PI / 4.0 * k;
-      const mjtNum from[3] = {point.x() + r * std::cos(a), point.y() + r * std::sin(a), point.z() + 0.1};
-      for (int g = 0; g < m->ngeom; ++g) {
+      const Eigen::Vector3d from = point + Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.1);
+      for (int g = 0; g < model_->ngeom; ++g) {
         const int object = geom_object(g);
         if (object < 0) continue;
-        const mjtNum hit = m->geom_type[g] == mjGEOM_MESH
-                               ? mj_rayMesh(m, d, g, from, down)
-                               : mju_rayGeom(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_size + 3 * g, from,
-                                             down, m->geom_type[g]);
-        if (hit >= 0 && from[2] - hit > best_z) {
-          best_z = from[2] - hit;
+        const double z = surface_below(g, from);
+        if (z > best_z) {
+          best_z = z;
           best = object;
         }
       }

@@ -64,6 +64,9 @@ class TrialCell final : public trial::DepthSource,
   const std::vector<int>& object_bodies() const { return object_bodies_; }
   /// The object a geom belongs to (an index into object_bodies()), -1 for none.
   int geom_object(int geom) const { return geom_object_.at(static_cast<std::size_t>(geom)); }
+  /// Where a ray straight down from `from` first meets a geom: the height of
+  /// its surface there [m, world z]; -infinity where the ray misses it.
+  double surface_below(int geom, const Eigen::Vector3d& from) const;
   /// Whether a geom belongs to the arm or the gripper.
   bool robot_geom(int geom) const {
     const Part p = geom_part_.at(static_cast<std::size_t>(geom));
