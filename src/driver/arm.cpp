@@ -240,6 +240,10 @@ trial::MotionStatus Arm::move_linear(const Eigen::Isometry3d& X_world_tcp, doubl
   }
 }
 
+Eigen::Isometry3d Arm::home_tcp() const {
+  return config_.X_world_base * robot::ur_forward(dh_, config_.home_joints) * config_.X_tool0_tcp;
+}
+
 Eigen::Isometry3d Arm::tcp() const { return config_.X_world_base * pose_to_isometry(state().tcp_pose); }
 
 }  // namespace binpick::driver

@@ -62,7 +62,7 @@ Sleep::Sleep(mjModel* model, std::vector<int> objects, const SleepConfig& config
 
 Sleep::~Sleep() {
   for (std::size_t i = 0; i < bodies_.size(); ++i)
-    if (bodies_[i].asleep) wake(i);
+    if (bodies_[i].asleep) wake_one(i);
   for (int g : marked_) m_->geom_conaffinity[g] &= ~kSleepBit;
 }
 
@@ -81,7 +81,7 @@ void Sleep::step(mjData* d) {
 
 void Sleep::wake_all(mjData* d) {
   for (std::size_t i = 0; i < bodies_.size(); ++i)
-    if (bodies_[i].asleep) wake(i);
+    if (bodies_[i].asleep) wake_one(i);
   mj_forward(m_, d);
 }
 
@@ -93,7 +93,7 @@ bool Sleep::wake_touched(const mjData* d) {
       if (o < 0 || !bodies_[static_cast<std::size_t>(o)].asleep) continue;
       const int group = bodies_[static_cast<std::size_t>(o)].group;
       for (std::size_t i = 0; i < bodies_.size(); ++i)
-        if (bodies_[i].asleep && bodies_[i].group == group) wake(i);
+        if (bodies_[i].asleep && bodies_[i].group == group) wake_one(i);
       ++wakes_;
       woke = true;
     }
@@ -101,7 +101,11 @@ bool Sleep::wake_touched(const mjData* d) {
   return woke;
 }
 
-void Sleep::wake(std::size_t i) {
+void Sleep::wake(std::size_t object) {
+  if (object < bodies_.size() && bodies_[object].asleep) wake_one(object);
+}
+
+void Sleep::wake_one(std::size_t i) {
   Body& s = bodies_[i];
   for (std::size_t k = 0; k < s.geoms.size(); ++k) {
     m_->geom_contype[s.geoms[k]] = s.contype[k];

@@ -546,6 +546,28 @@ void TrialCell::wait(double seconds) {
 
 double TrialCell::time_s() const { return data_->time; }
 
+void TrialCell::take_out(const std::string& object) {
+  std::size_t i = 0;
+  while (i < spec_.objects.size() && spec_.objects[i].body_name != object) ++i;
+  if (i == spec_.objects.size()) throw std::invalid_argument("take_out: no object '" + object + "' in the cell");
+  if (sleep_) sleep_->wake(i);
+  // 5 a row, 0.4 m apart, 3 m and more from the arm's base behind the
+  // overview camera (models/common/cell.xml), 0.3 m above the ground.
+  const int k = taken_out_++;
+  const int ground = mj_name2id(model_.get(), mjOBJ_GEOM, "ground");
+  const double ground_z = ground >= 0 ? model_->geom_pos[3 * ground + 2] : -0.75;
+  const int joint = model_->body_jntadr[object_bodies_[i]];
+  mjtNum* q = data_->qpos + model_->jnt_qposadr[joint];
+  q[0] = 2.2 + 0.4 * (k % 5);
+  q[1] = -2.2 - 0.4 * (k / 5);
+  q[2] = ground_z + 0.3;
+  q[3] = 1.0;
+  q[4] = q[5] = q[6] = 0.0;
+  mjtNum* v = data_->qvel + model_->jnt_dofadr[joint];
+  std::fill(v, v + 6, 0.0);
+  mj_forward(model_.get(), data_.get());
+}
+
 std::string TrialCell::failure() {
   std::string out;
   for (int i = 0; i < mjNWARNING; ++i) {

@@ -170,14 +170,16 @@ AttemptRecord run_attempt(Cell& cell, const AttemptPlan& attempt_plan, const Att
         r.reason = "object " + v.name + " has a non-finite state";
       }
       if (v.in_task_space) ++r.remaining;
-      if (!v.in_task_space || !before.count(v.name)) continue;
+      if (!before.count(v.name)) continue;
+      if (!v.in_task_space) {
+        if (v.name != r.object && !v.in_drop_box && !v.in_gripper) ++r.knocked_out;
+        continue;
+      }
       for (const auto& w : start)
         if (w.name == v.name) {
           const double d = (v.position_m - w.position_m).norm();
           moved_m = std::isfinite(d) ? std::max(moved_m, d) : std::numeric_limits<double>::quiet_NaN();
         }
-      if (before.count(v.name) && !v.in_task_space && v.name != r.object && !v.in_drop_box && !v.in_gripper)
-        ++r.knocked_out;
     }
     r.moved_m = moved_m;
     r.sim_time_s = cell.referee->time_s() - sim_start;
@@ -300,6 +302,13 @@ AttemptRecord run_attempt(Cell& cell, const AttemptPlan& attempt_plan, const Att
   cell.arm->move_linear(motion.lift, std::numeric_limits<double>::infinity(), nullptr);
   r.object = held_object(cell.referee->objects());
   if (r.object.empty() || !cell.gripper->holding()) return finish(Outcome::kSlipped, "lost while lifting");
+  // Carry at the lift's height to over home, then down to it: a joint move
+  // from the lift straight home descends on the way and drags what hangs
+  // below the fingers over the bin's rim (a standing water bottle, gripped
+  // 40 mm below its cap, hangs 17 cm below them).
+  Eigen::Isometry3d over_home = cell.arm->home_tcp();
+  over_home.translation().z() = std::max(over_home.translation().z(), motion.lift.translation().z());
+  cell.arm->move_to(over_home);
   cell.arm->move_home();
   const std::string carried = held_object(cell.referee->objects());
   if (carried.empty() || !cell.gripper->holding()) return finish(Outcome::kSlipped, "lost while carrying");
@@ -307,17 +316,19 @@ AttemptRecord run_attempt(Cell& cell, const AttemptPlan& attempt_plan, const Att
   cell.gripper->open(cell.gripper->max_opening());
   cell.referee->wait(0.6);
   moved = false;  // already home and open
-  // Carried out of the task-space and let go over the drop box: picked. Where
-  // it lands is the drop box's business, not the grasp's (a real cell places
-  // it; in the simulation an object falling 30 cm onto the ones already in
-  // the box sinks 2-4 cm into them and is sometimes thrown out): it is out of
-  // play either way, and the reason says so. Not picked: one that falls back
-  // into the task-space, or stays in the opened fingers.
+  // Carried out of the task-space and let go over the drop box: picked, and
+  // taken out of the cell (the box is emptied between picks). Where it lands
+  // is the drop box's business, not the grasp's (one that bounces off the
+  // box's rim onto the ground is out of play too), and the reason says so.
+  // Not picked: one that falls back into the task-space, or stays in the
+  // opened fingers.
   for (const auto& v : cell.referee->objects()) {
     if (v.name != r.object) continue;
     if (v.in_task_space) return finish(Outcome::kDroppedOutside, "let go over the drop box, it fell back into the task-space");
     if (v.in_gripper) return finish(Outcome::kDroppedOutside, "let go over the drop box, it stayed in the opened fingers");
-    return finish(Outcome::kSuccess, v.in_drop_box ? "" : std::string(kLandedOutside));
+    const bool in_box = v.in_drop_box;
+    cell.referee->take_out(r.object);
+    return finish(Outcome::kSuccess, in_box ? "" : std::string(kLandedOutside));
   }
   return finish(Outcome::kDroppedOutside, "the object is gone");
 }

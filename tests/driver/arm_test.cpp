@@ -84,6 +84,10 @@ TEST(TrialArm, MoveToReachesAReachablePoseAndMoveHomeGoesHome) {
   EXPECT_EQ(arm.move_home(), trial::MotionStatus::kDone);
   EXPECT_LT((rig.fake.joints() - config.home_joints).cwiseAbs().maxCoeff(), config.arrival_tolerance_rad);
   EXPECT_EQ(rig.fake.programs().size(), 2u);
+  // home_tcp() (the DH model's forward kinematics) is where the controller
+  // says the TCP is at home.
+  EXPECT_LT((arm.home_tcp().translation() - arm.tcp().translation()).norm(), 1e-3);
+  EXPECT_LT(angle_between(arm.home_tcp().linear(), arm.tcp().linear()), 1e-2);
 }
 
 TEST(TrialArm, AnUnreachablePoseReturnsUnreachableAndSendsNothing) {

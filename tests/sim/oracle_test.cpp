@@ -1,6 +1,8 @@
 // The oracle: grasps from the true scene, run in the simulated cell.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "binpick/objects/catalog.hpp"
 #include "binpick/sim/cell.hpp"
 #include "binpick/sim/oracle.hpp"
@@ -197,6 +199,56 @@ TEST(Oracle, GraspsALongObjectAwayFromItsCentreWhereANeighbourIsInTheWay) {
   const trial::AttemptRecord r = trial::run_attempt(c, {paper_plan(), 1, "oracle", {}, 0.0}, oracle_attempt(), 1);
   EXPECT_EQ(r.outcome, trial::Outcome::kSuccess) << trial::to_string(r.outcome) << " " << r.reason;
   EXPECT_EQ(r.object, "foil_roll_00");
+}
+
+// A standing 21 cm water bottle, gripped 40 mm below its cap, hangs 17 cm
+// below the fingers: the carry to the drop box keeps it over the bin's rim
+// (a joint move from the lift straight home descended on the way and knocked
+// it out of the fingers on the rim), and a picked bottle leaves the drop box
+// (standing in it, 9 cm out of the box, the next one landed on it).
+TEST(Oracle, CarriesStandingBottlesOverTheBinsRimIntoAnEmptyDropBox) {
+  sim::SceneSpec spec;
+  spec.environment = "bin";
+  spec.objects = {{"water_bottle", "water_bottle_00", {0.332, -0.164, 0.095}, Eigen::Quaterniond::Identity()},
+                  {"water_bottle", "water_bottle_01", {0.50, 0.10, 0.095}, Eigen::Quaterniond::Identity()}};
+  sim::TrialCell cell(spec, catalog(), {});
+  cell.wait(1.0);
+  const mjModel* m = cell.model();
+  const mjData* d = cell.data();
+  std::set<int> bottles;
+  for (int b : cell.object_bodies()) {
+    bottles.insert(b);
+    ASSERT_GT(d->xipos[3 * b + 2], 0.085);  // standing
+  }
+  bool rim = false;  // a lifted bottle touched the bin
+  cell.set_step_hook([&] {
+    for (int i = 0; i < d->ncon; ++i) {
+      const mjContact& k = d->contact[i];
+      for (const auto& [mine, other] : {std::pair(k.geom1, k.geom2), std::pair(k.geom2, k.geom1)}) {
+        const int b = m->geom_bodyid[mine];
+        if (bottles.count(b) && d->xipos[3 * b + 2] > 0.15 && std::hypot(d->xipos[3 * b], d->xipos[3 * b + 1]) < 1.2 &&
+            !cell.robot_geom(other) && cell.geom_object(other) < 0)
+          rim = true;
+      }
+    }
+  });
+  sim::OraclePlanner oracle(cell);
+  trial::Cell c = cell.cell();
+  c.planner = &oracle;
+  for (int attempt = 1; attempt <= 2; ++attempt) {
+    const trial::AttemptRecord r =
+        trial::run_attempt(c, {paper_plan(), 1, "oracle", {}, 0.0}, oracle_attempt(), attempt);
+    EXPECT_EQ(r.outcome, trial::Outcome::kSuccess) << attempt << ": " << trial::to_string(r.outcome) << " " << r.reason;
+    EXPECT_EQ(r.reason, "") << attempt;  // in the drop box, not beside it
+    for (const trial::ObjectView& v : cell.objects())
+      if (v.name == r.object) {
+        EXPECT_FALSE(v.in_drop_box);  // taken out
+        EXPECT_GT(v.position_m.head<2>().norm(), 2.0);
+      }
+  }
+  EXPECT_FALSE(rim);
+  cell.wait(0.5);
+  EXPECT_EQ(cell.out_of_play(), 2);  // both at rest on the ground, far away
 }
 
 TEST(Oracle, ConfigIsValidated) {

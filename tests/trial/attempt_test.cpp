@@ -49,6 +49,7 @@ class FakeCell : public DepthSource, public Arm, public Gripper, public Referee 
     tcp_ = Eigen::Isometry3d::Identity();
     return MotionStatus::kDone;
   }
+  Eigen::Isometry3d home_tcp() const override { return Eigen::Isometry3d::Identity(); }
   Eigen::Isometry3d tcp() const override { return tcp_; }
   // Gripper
   void open(double o) override {
@@ -64,6 +65,10 @@ class FakeCell : public DepthSource, public Arm, public Gripper, public Referee 
     if (holding_) {
       held_ = present_.back();
       present_.pop_back();
+      if (knock && !present_.empty()) {  // the fingers push a neighbour out of the task-space
+        knocked_.push_back(present_.front());
+        present_.erase(present_.begin());
+      }
     }
   }
   double opening() const override { return opening_; }
@@ -78,6 +83,7 @@ class FakeCell : public DepthSource, public Arm, public Gripper, public Referee 
     // or back in the task-space.
     for (const auto& n : dropped_)
       v.push_back({n, landing == Landing::kTaskSpace, landing == Landing::kBox, false, true});
+    for (const auto& n : knocked_) v.push_back({n, false, false, false, true});
     if (holding_) v.push_back({held_, false, false, true, true});
     return v;
   }
@@ -85,6 +91,7 @@ class FakeCell : public DepthSource, public Arm, public Gripper, public Referee 
   void wait(double) override {}
   std::string failure() override { return ""; }
   double time_s() const override { return 0.0; }
+  void take_out(const std::string& object) override { taken_out.push_back(object); }
 
   Cell cell() {
     Cell c;
@@ -100,6 +107,8 @@ class FakeCell : public DepthSource, public Arm, public Gripper, public Referee 
   Landing landing = Landing::kBox;
   bool reach = true;
   bool hit_floor = false;
+  bool knock = false;
+  std::vector<std::string> taken_out;
   std::vector<bool> script;
   int captures = 0, moves = 0, closes = 0;
 
@@ -109,7 +118,7 @@ class FakeCell : public DepthSource, public Arm, public Gripper, public Referee 
   double opening_ = 0.085;
   bool holding_ = false;
   std::string held_;
-  std::vector<std::string> present_, dropped_;
+  std::vector<std::string> present_, dropped_, knocked_;
 };
 
 AttemptPlan gdi_plan() {
@@ -149,6 +158,18 @@ TEST(Attempt, ASuccessfulPickEndsInTheDropBox) {
   EXPECT_EQ(r.object, "object_1");
   EXPECT_EQ(r.remaining, 1);
   EXPECT_EQ(r.rank, 1);
+  EXPECT_EQ(r.knocked_out, 0);
+  EXPECT_EQ(fake.taken_out, std::vector<std::string>{"object_1"});  // the drop box is emptied
+}
+
+TEST(Attempt, ANeighbourPushedOutOfTheTaskSpaceIsKnockedOut) {
+  FakeCell fake(3);
+  fake.knock = true;
+  Cell cell = fake.cell();
+  const AttemptRecord r = run_attempt(cell, gdi_plan(), {}, 1);
+  EXPECT_EQ(r.outcome, Outcome::kSuccess) << r.reason;
+  EXPECT_EQ(r.knocked_out, 1);
+  EXPECT_EQ(r.remaining, 1);
 }
 
 // Let go over the drop box is picked, wherever it lands out of play (the
@@ -168,6 +189,7 @@ TEST(Attempt, WhereAReleasedObjectLandsDecidesOnlyWhenItIsBackInPlay) {
   EXPECT_EQ(b.outcome, Outcome::kDroppedOutside);
   EXPECT_NE(b.reason.find("fell back into the task-space"), std::string::npos) << b.reason;
   EXPECT_EQ(b.remaining, 2);
+  EXPECT_TRUE(back.taken_out.empty());  // not picked: it stays
 }
 
 TEST(Attempt, ClosingOnNothingIsItsOwnReason) {

@@ -121,6 +121,8 @@ class Arm final : public trial::Arm {
                                   trial::ContactReport* contact) override;
   /// movej to the home joints, waited for as move_to(); always kDone.
   trial::MotionStatus move_home() override;
+  /// The TCP at the home joints (forward kinematics of the model).
+  Eigen::Isometry3d home_tcp() const override;
   /// X_world_base * actual_TCP_pose of the newest RTDE package.
   Eigen::Isometry3d tcp() const override;
 

@@ -70,6 +70,9 @@ class Sleep {
   /// that need every contact) and recomputes the contacts (mj_forward).
   /// They fall asleep again by the rules above.
   void wake_all(mjData* data);
+  /// Wakes one sleeper (before its pose is written), alone; the others
+  /// wake by the rules above if it touches them. Nothing if it is awake.
+  void wake(std::size_t object);
 
   /// Objects asleep now.
   int asleep() const;
@@ -97,7 +100,7 @@ class Sleep {
     mjtNum pose[7] = {};  ///< qpos while asleep
   };
   bool wake_touched(const mjData* d);
-  void wake(std::size_t i);
+  void wake_one(std::size_t i);
   void fall_asleep(mjData* d, std::size_t i, int group);
   void update(mjData* d);
   int find(int i);

@@ -111,6 +111,7 @@ class TrialCell final : public trial::DepthSource,
   trial::MotionStatus move_linear(const Eigen::Isometry3d& X_world_tcp, double force_limit_n,
                                   trial::ContactReport* contact) override;
   trial::MotionStatus move_home() override;
+  Eigen::Isometry3d home_tcp() const override { return home_; }
   Eigen::Isometry3d tcp() const override;
   // trial::Gripper
   void open(double opening_m) override;
@@ -124,6 +125,12 @@ class TrialCell final : public trial::DepthSource,
   void wait(double seconds) override;
   std::string failure() override;
   double time_s() const override;
+  /// Puts the object on the ground far behind the overview camera, out of
+  /// play and out of every camera's view, where it rests (and sleeps) on
+  /// its own: objects let go into the drop box do not pile up in it (a
+  /// standing 21 cm bottle stands 9 cm out of the 12 cm box, and the next
+  /// objects land on it). Throws std::invalid_argument for an unknown name.
+  void take_out(const std::string& object) override;
 
  private:
   enum class Part : unsigned char { kEnvironment, kArm, kGripper, kLeftFinger, kRightFinger, kObject };
@@ -168,6 +175,7 @@ class TrialCell final : public trial::DepthSource,
   std::uint64_t frames_ = 0;
   std::function<void()> step_hook_;
   std::vector<char> out_of_play_;  ///< per object
+  int taken_out_ = 0;              ///< objects put aside by take_out()
   int warnings_seen_[mjNWARNING] = {};
 };
 

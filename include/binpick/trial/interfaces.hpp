@@ -78,8 +78,11 @@ class Arm {
   /// on the gripper exceeds `force_limit_n`; `contact` says what it touched.
   virtual MotionStatus move_linear(const Eigen::Isometry3d& X_world_tcp, double force_limit_n,
                                    ContactReport* contact) = 0;
-  /// Moves to the pose where the arm is out of the camera's view.
+  /// Moves to the pose where the arm is out of the camera's view (over the
+  /// drop box).
   virtual MotionStatus move_home() = 0;
+  /// The TCP's pose at home, world.
+  virtual Eigen::Isometry3d home_tcp() const = 0;
   virtual Eigen::Isometry3d tcp() const = 0;
 };
 
