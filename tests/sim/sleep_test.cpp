@@ -52,7 +52,7 @@ TEST(Sleep, AnObjectAtRestSleepsAndThenStaysExactlyWhereItIs) {
   EXPECT_GE(t, SleepConfig{}.time_s);  // at rest for that long first
   const int adr = w.m->jnt_qposadr[w.m->body_jntadr[w.body("loose")]];
   const std::vector<mjtNum> before(w.d->qpos + adr, w.d->qpos + adr + 7);
-  for (int k = 0; k < 500; ++k) { sleep.step(w.d); if (k % 50 == 0) printf("%d %d low x %.3f z %.3f high x %.3f z %.3f paddle %.3f\n", sleep.asleep(0), sleep.asleep(1), w.d->xipos[3*w.body("low")], w.z("low"), w.d->xipos[3*w.body("high")], w.z("high"), w.d->mocap_pos[0]); }
+  for (int k = 0; k < 500; ++k) sleep.step(w.d);
   EXPECT_EQ(std::vector<mjtNum>(w.d->qpos + adr, w.d->qpos + adr + 7), before);
   EXPECT_NEAR(w.z("loose"), 0.04, 0.002);  // on the floor, not fallen through it
   // Nothing tests it against the floor any more.
@@ -131,6 +131,27 @@ TEST(Sleep, TouchingObjectsSleepTogetherAndWakeTogether) {
   w.d->qvel[w.dof("low")] = 2.0;
   for (int k = 0; k < 500; ++k) sleep.step(w.d);
   EXPECT_LT(w.z("high"), high_z - 0.02);
+}
+
+// One sleeper woken alone (before its pose is written: TrialCell::take_out)
+// moves again; the other stays asleep until something touches it.
+TEST(Sleep, OneObjectWokenAloneFallsWhereItIsPut) {
+  World w;
+  Sleep sleep(w.m, {w.body("loose"), w.body("ball")}, SleepConfig{});
+  w.step_until_asleep(sleep, 2, 2.0);
+  ASSERT_EQ(sleep.asleep(), 2);
+  sleep.wake(0);
+  sleep.wake(0);  // awake already: nothing
+  EXPECT_FALSE(sleep.asleep(0));
+  EXPECT_TRUE(sleep.asleep(1));
+  EXPECT_EQ(sleep.asleep(), 1);
+  const int adr = w.m->jnt_qposadr[w.m->body_jntadr[w.body("loose")]];
+  w.d->qpos[adr] = 1.0;
+  w.d->qpos[adr + 2] = 0.3;  // put 26 cm above the floor
+  for (int k = 0; k < 500; ++k) sleep.step(w.d);
+  EXPECT_NEAR(w.d->xipos[3 * w.body("loose")], 1.0, 1e-3);
+  EXPECT_NEAR(w.z("loose"), 0.04, 0.002);  // fell and rests on the floor
+  EXPECT_TRUE(sleep.asleep(1));
 }
 
 TEST(Sleep, AnObjectDroppedOnASleepingStackWakesItAndAllSleepAgain) {
