@@ -249,6 +249,7 @@ TEST(Oracle, CarriesStandingBottlesOverTheBinsRimIntoAnEmptyDropBox) {
   EXPECT_FALSE(rim);
   cell.wait(0.5);
   EXPECT_EQ(cell.out_of_play(), 2);  // both at rest on the ground, far away
+  EXPECT_THROW(cell.take_out("water_bottle_02"), std::invalid_argument);
 }
 
 TEST(Oracle, ConfigIsValidated) {
