@@ -554,7 +554,7 @@ void TrialCell::take_out(const std::string& object) {
   // 5 a row, 0.4 m apart, 3 m and more from the arm's base behind the
   // overview camera (models/common/cell.xml), 0.3 m above the ground.
   const int k = taken_out_++;
-  const int ground = mj_name2id(model_.get(), mjOBJ_GEOM, "ground");
+  const int ground = find(model_.get(), mjOBJ_GEOM, "ground");
   const double ground_z = ground >= 0 ? model_->geom_pos[3 * ground + 2] : -0.75;
   const int joint = model_->body_jntadr[object_bodies_[i]];
   mjtNum* q = data_->qpos + model_->jnt_qposadr[joint];

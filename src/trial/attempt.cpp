@@ -305,7 +305,8 @@ AttemptRecord run_attempt(Cell& cell, const AttemptPlan& attempt_plan, const Att
   // Carry at the lift's height to over home, then down to it: a joint move
   // from the lift straight home descends on the way and drags what hangs
   // below the fingers over the bin's rim (a standing water bottle, gripped
-  // 40 mm below its cap, hangs 17 cm below them).
+  // 40 mm below its cap, hangs 17 cm below them). Where the arm cannot reach
+  // over home at that height, nothing moves and it goes straight home.
   Eigen::Isometry3d over_home = cell.arm->home_tcp();
   over_home.translation().z() = std::max(over_home.translation().z(), motion.lift.translation().z());
   cell.arm->move_to(over_home);
