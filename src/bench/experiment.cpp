@@ -329,6 +329,7 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
           oc.min_finger_depth_m = rc.attempt.min_finger_depth_m;
           oc.wall_clearance_m = rc.attempt.wall_clearance_m;
           oc.tip_below_tcp_m = rc.attempt.tip_below_tcp_m;
+          oc.grip_force_n = rc.attempt.grip_force_n;
           truth = std::make_unique<sim::OraclePlanner>(*cell, oc);
         } else if (job.planner.true_segmentation) {
           truth = std::make_unique<sim::TrueSegmentationPlanner>(*cell);

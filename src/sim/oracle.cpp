@@ -117,6 +117,22 @@ std::vector<Vec2> footprint_above(const std::vector<Eigen::Vector3d>& points, do
   return hull_2d(std::move(out));
 }
 
+// The cross-section of a convex solid (the hull of `points`) at height z0,
+// seen from above: the hull of where the segments between its points cross
+// z0 (the solid's edges are among them).
+std::vector<Vec2> section_at(const std::vector<Eigen::Vector3d>& points, double z0) {
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (std::size_t j = i + 1; j < points.size(); ++j) {
+      const Eigen::Vector3d& a = points[i];
+      const Eigen::Vector3d& b = points[j];
+      if ((a.z() < z0) == (b.z() < z0)) continue;
+      const double t = (z0 - a.z()) / (b.z() - a.z());
+      out.push_back((a + t * (b - a)).head<2>());
+    }
+  return hull_2d(std::move(out));
+}
+
 // An oriented rectangle in the plane: centre, unit axis u (and its normal),
 // half extents.
 struct Rect {
@@ -193,6 +209,8 @@ void OracleConfig::validate() const {
   check_range("oracle.coupling_radius_m", coupling_radius_m, 0.0, 0.3, true);
   check_range("oracle.opening_margin_m", opening_margin_m, 0.0, 0.1);
   check_range("oracle.clearance_m", clearance_m, 0.0, 0.05);
+  check_range("oracle.pad_friction", pad_friction, 0.0, 3.0);
+  check_range("oracle.grip_force_n", grip_force_n, 0.0, 300.0, true);
   check_range("oracle.floor_clearance_m", floor_clearance_m, 0.0, 0.1);
   check_range("oracle.min_finger_depth_m", min_finger_depth_m, 0.0, 0.1);
   check_range("oracle.wall_clearance_m", wall_clearance_m, 0.0, 0.1);
@@ -377,6 +395,29 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
       }
     }
 
+    // The pads squeeze an object whose sides lean inwards where they touch
+    // (above a ball's equator, on the upper faces of a box lying on its edge)
+    // down and out of the fingers, unless the pads' friction holds: the
+    // sides' slope at the fingertips, tan = half the width's growth per
+    // height along the closing line, at most the pads' friction less what
+    // the weight takes (m g / 2 squeeze).
+    if (out.blocker.empty()) {  // a free grasp (the check is costly; a blocked one is a push at best)
+      auto width_at = [&](double z) {
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (std::size_t k = 0; k < shapes_.size(); ++k) {
+          if (shapes_[k].object != t.index) continue;
+          if (const auto w = slice(section_at(world[k], z), u, v.dot(centre))) {
+            lo = std::min(lo, (*w)(0));
+            hi = std::max(hi, (*w)(1));
+          }
+        }
+        return hi > lo ? hi - lo : 0.0;
+      };
+      const double dz = 0.003;
+      const double slope = (width_at(tip_z - dz) - width_at(tip_z + dz)) / (4.0 * dz);
+      const double weight_share = m->body_mass[b] * 9.81 / (2.0 * config_.grip_force_n);
+      if (slope > config_.pad_friction - weight_share) return false;
+    }
     Grasp& grasp = out.grasp;
     grasp = Grasp{};
     grasp.score = t.top;

@@ -43,6 +43,8 @@ struct OracleConfig {
   bool open_fully = false;
   double opening_margin_m = 0.02;      ///< [0, 0.1]
   double clearance_m = 0.003;          ///< footprints are grown by this, [0, 0.05]
+  double pad_friction = 1.0;           ///< the pads' friction (models/gripper: 1.0), [0, 3]
+  double grip_force_n = 50.0;          ///< each finger's squeeze (the attempt's grip_force_n), (0, 300]
   double floor_clearance_m = 0.008;    ///< the TCP at least this above the floor (the attempt's rule), [0, 0.1]
   double min_finger_depth_m = 0.015;   ///< the TCP at least this below the object's top (the attempt's rule), [0, 0.1]
   double wall_clearance_m = 0.005;     ///< in a bin, the fingers' footprints at least this inside the walls (the attempt's rule), [0, 0.1]
