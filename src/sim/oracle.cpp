@@ -319,6 +319,7 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
   // the attempt allows (1), for when the neighbours leave no room lower down.
   // `along`: the grasp's offset from the centre of mass along the object
   // (across the closing direction), `mid` its centre along the closing one.
+  bool leaning = false;  // a grasp of the current target refused for its sides' slope at the pads
   auto try_grasp = [&](const Target& t, double angle, double span, double mid, double along, double shallow,
                        Try& out) -> bool {
     const int b = bodies[static_cast<std::size_t>(t.index)];
@@ -416,7 +417,10 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
       const double dz = 0.003;
       const double slope = (width_at(tip_z - dz) - width_at(tip_z + dz)) / (4.0 * dz);
       const double weight_share = m->body_mass[b] * 9.81 / (2.0 * config_.grip_force_n);
-      if (slope > config_.pad_friction - weight_share) return false;
+      if (slope > config_.pad_friction - weight_share) {
+        leaning = true;
+        return false;
+      }
     }
     Grasp& grasp = out.grasp;
     grasp = Grasp{};
@@ -491,6 +495,7 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
     std::stable_sort(candidates.begin(), candidates.end(),
                      [](const Candidate& x, const Candidate& y) { return x.span < y.span; });
     bool found = false;
+    leaning = false;
     Try first, attempt;
     bool have_first = false;
     // Every direction with the pads at the centre of mass first, then
@@ -546,7 +551,9 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
     if (blocked <= 3) {
       const char* name = mj_id2name(m, mjOBJ_BODY, bodies[static_cast<std::size_t>(t.index)]);
       blocked_text += std::string(blocked > 1 ? "; " : "") + (name ? name : "?") + ": " +
-                      (have_first ? first.blocker : std::string("not between the fingers"));
+                      (have_first ? first.blocker
+                       : leaning  ? std::string("its sides lean in at the pads more than their friction holds")
+                                  : std::string("not between the fingers"));
     }
     if (have_first && config_.offer_blocked && !first.by_cell) {
       fallback.push_back(first.grasp);

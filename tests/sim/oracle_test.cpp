@@ -208,6 +208,51 @@ TEST(Oracle, GraspsALongObjectAwayFromItsCentreWhereANeighbourIsInTheWay) {
   EXPECT_EQ(r.object, "foil_roll_00");
 }
 
+// A foil roll (52 mm square section, 0.45 kg) stood on its edge between two
+// 40 mm crayon boxes that hold it there: a diamond 73.5 mm wide at its
+// middle. The boxes leave the fingers no room beside its middle, only above
+// the boxes, where the pads would close on the diamond's upper faces, 45
+// degrees, steeper than the pads' friction (1.0) holds against the squeeze:
+// the oracle does not offer that grasp as a free one. With the check off it
+// does, and the roll slips out of it.
+TEST(Oracle, RefusesPadsOnSidesLeaningInMoreThanTheirFrictionHolds) {
+  const Eigen::Quaterniond on_edge(Eigen::AngleAxisd(M_PI / 4.0, Eigen::Vector3d::UnitX()));
+  sim::SceneSpec spec;
+  spec.environment = "table";
+  spec.objects = {{"foil_roll", "foil_roll_00", {0.45, 0.0, 0.0368}, on_edge},
+                  {"crayon_box", "crayon_box_01", {0.45, 0.091, 0.02}, Eigen::Quaterniond::Identity()},
+                  {"crayon_box", "crayon_box_02", {0.45, -0.091, 0.02}, Eigen::Quaterniond::Identity()}};
+  sim::TrialCell cell(spec, catalog(), {});
+  cell.wait(1.0);
+  const int roll = cell.object_bodies()[0];
+  const double com_z = cell.data()->xipos[3 * roll + 2];
+  ASSERT_GT(com_z, 0.033);  // still on its edge, held by the boxes
+  PlanConfig plan = paper_plan();
+  plan.top_n = 100;
+  const auto frame = cell.capture();
+  const trial::AttemptConfig attempt = oracle_attempt();
+  auto tips_z = [&](const Grasp& g) { return g.centre_world_m.z() - g.finger_depth_m - attempt.tip_below_tcp_m; };
+
+  sim::OracleConfig unchecked;
+  unchecked.pad_friction = 3.0;  // any slope holds
+  sim::OraclePlanner loose(cell, unchecked);
+  const PlanResult a = loose.plan(plan, frame, 0);
+  ASSERT_TRUE(a.ok()) << a.reason;
+  ASSERT_EQ(a.grasps.size(), 1u) << a.reason;  // the boxes are wider than the stroke every way
+  EXPECT_FALSE(a.grasps[0].push) << a.reason;
+  EXPECT_GT(tips_z(a.grasps[0]), com_z + 0.005);  // the pads on its upper faces
+
+  const PlanResult b = sim::OraclePlanner(cell).plan(plan, frame, 0);
+  for (const Grasp& g : b.grasps) EXPECT_TRUE(g.push) << b.reason;
+  EXPECT_NE(b.reason.find("foil_roll_00"), std::string::npos) << b.reason;
+
+  trial::Cell c = cell.cell();
+  c.planner = &loose;
+  const trial::AttemptRecord r = trial::run_attempt(c, {paper_plan(), 1, "oracle", {}, 0.0}, attempt, 1);
+  EXPECT_EQ(r.outcome, trial::Outcome::kSlipped) << trial::to_string(r.outcome) << " " << r.reason;
+  EXPECT_EQ(r.target, "foil_roll_00");
+}
+
 // A standing 21 cm water bottle, gripped 40 mm below its cap, hangs 17 cm
 // below the fingers: the carry to the drop box keeps it over the bin's rim
 // (a joint move from the lift straight home descended on the way and knocked
