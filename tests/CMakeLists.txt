@@ -30,7 +30,7 @@ binpick_add_test(io_tests
 binpick_add_test(sim_tests
   SOURCES sim/renderer_test.cpp sim/cell_test.cpp sim/arm_test.cpp sim/settle_test.cpp sim/trial_test.cpp
           sim/sleep_test.cpp sim/oracle_test.cpp
-  LIBS binpick::sim binpick::experiments opencv_imgproc)
+  LIBS binpick::sim binpick::experiments binpick::driver opencv_imgproc)
 
 add_subdirectory(cli)
 add_subdirectory(robot)

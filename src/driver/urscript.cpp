@@ -9,7 +9,6 @@ namespace binpick::driver::urscript {
 namespace {
 
 constexpr double kCycle_s = 0.008;    // a CB3 control cycle (125 Hz): one speedl step
-constexpr double kSlowdown_s = 0.1;   // the last stretch is taken at distance / kSlowdown_s
 constexpr int kMaxRegister = 23;      // CB3 RTDE output registers 0..23
 
 // The shortest round-trip text of v, for messages ("0.3", "nan").
@@ -151,8 +150,8 @@ std::string guarded_descent(const GuardedDescent& g, const std::string& name) {
       "    outcome = " + std::to_string(int(GuardedOutcome::kTimedOut)),
       "  else:",
       "    v = " + speed,
-      "    if d < " + number(g.speed_m_s * kSlowdown_s, "guarded_descent: speed_m_s") + ":",
-      "      v = d / " + number(kSlowdown_s, "slowdown"),
+      "    if d < " + number(g.speed_m_s * kDescentSlowdown_s, "guarded_descent: speed_m_s") + ":",
+      "      v = d / " + number(kDescentSlowdown_s, "slowdown"),
       "    end",
       "    speedl(" + velocity + ", " + accel + ", " + number(kCycle_s, "cycle") + ")",
       "    steps = steps + 1",

@@ -42,6 +42,9 @@ std::string fixed(double v, int digits) {
 
 void TrialCellConfig::validate() const {
   detail::check_range("cell.linear_speed_m_s", linear_speed_m_s, 0.0, 2.0, true);
+  detail::check_range("cell.descent_speed_m_s", descent_speed_m_s, 0.0, 0.25, true);
+  detail::check_range("cell.descent_accel_m_s2", descent_accel_m_s2, 0.0, 5.0, true);
+  detail::check_range("cell.descent_slowdown_s", descent_slowdown_s, 0.0, 1.0, true);
   detail::check_range("cell.gripper_timeout_s", gripper_timeout_s, 0.0, 10.0, true);
   detail::check_range("cell.gripper_speed_m_s", gripper_speed_m_s, 0.02, 0.15);
   detail::check_range("cell.holding_min_opening_m", holding_min_opening_m, 0.0, 0.085);
@@ -361,39 +364,61 @@ trial::MotionStatus TrialCell::move_linear(const Eigen::Isometry3d& X_world_tcp,
   const Eigen::Quaterniond q0(start.linear()), q1(X_world_tcp.linear());
   const Eigen::Vector3d p0 = start.translation(), p1 = X_world_tcp.translation();
   const double distance = (p1 - p0).norm();
-  const double duration = std::max(1.875 * distance / config_.linear_speed_m_s, 0.1);
   const double dt = model_->opt.timestep;
-  const int steps = static_cast<int>(std::ceil(duration / dt));
   const bool guarded = std::isfinite(force_limit_n);
   robot::Joints last_q = arm_->joints();
-  for (int k = 1; k <= steps; ++k) {
-    const double s = minimum_jerk(std::min(1.0, k * dt / duration));
+  // The servo target at a share s of the way.
+  auto go = [&](double s, bool first) {
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     X.linear() = q0.slerp(s, q1).toRotationMatrix();
     X.translation() = p0 + s * (p1 - p0);
     const auto q = arm_->solve(X);
     if (!q) {
       arm_->hold();
-      return trial::MotionStatus::kUnreachable;
+      return false;
     }
-    arm_->set_target(*q, k > 1 ? robot::Joints((*q - last_q) / dt) : robot::Joints::Zero());
+    arm_->set_target(*q, first ? robot::Joints::Zero() : robot::Joints((*q - last_q) / dt));
     last_q = *q;
     step();
-    if (!guarded) continue;
+    return true;
+  };
+  if (!guarded) {
+    // Minimum jerk, peaking at linear_speed_m_s.
+    const double duration = std::max(1.875 * distance / config_.linear_speed_m_s, 0.1);
+    const int steps = static_cast<int>(std::ceil(duration / dt));
+    for (int k = 1; k <= steps; ++k)
+      if (!go(minimum_jerk(std::min(1.0, k * dt / duration)), k == 1)) return trial::MotionStatus::kUnreachable;
+    return trial::MotionStatus::kDone;
+  }
+  // The real cell's guarded descent (urscript::guarded_descent): each step
+  // the commanded speed goes towards descent_speed_m_s (the last stretch
+  // towards distance left / descent_slowdown_s) by at most the acceleration;
+  // arrived within the driver's 0.5 mm, or stopped on contact.
+  constexpr double kTolerance_m = 0.0005;  // urscript::GuardedDescent::tolerance_m
+  if (distance < kTolerance_m) return trial::MotionStatus::kDone;
+  const double a = config_.descent_accel_m_s2 * dt;
+  double v = 0.0, travelled = 0.0;
+  const double most_s = 10.0 + distance / config_.descent_speed_m_s;  // the driver's timeout is 10 s and more
+  for (int k = 1; distance - travelled >= kTolerance_m && k * dt < most_s; ++k) {
+    const double left = distance - travelled;
+    const double wanted = std::min(config_.descent_speed_m_s, left / config_.descent_slowdown_s);
+    v += std::clamp(wanted - v, -a, a);
+    travelled = std::min(distance, travelled + v * dt);
+    if (!go(travelled / distance, k == 1)) return trial::MotionStatus::kUnreachable;
     // The contact force on the gripper and the arm, against the environment
     // and against objects.
     double env = 0.0, obj = 0.0;
     int env_contact = -1, obj_contact = -1;  // the last of each kind, named when the move stops
     for (int i = 0; i < data_->ncon; ++i) {
       const mjContact& c = data_->contact[i];
-      const Part a = geom_part_[static_cast<std::size_t>(c.geom1)];
-      const Part b = geom_part_[static_cast<std::size_t>(c.geom2)];
-      const bool robot_a = a != Part::kEnvironment && a != Part::kObject;
-      const bool robot_b = b != Part::kEnvironment && b != Part::kObject;
+      const Part pa = geom_part_[static_cast<std::size_t>(c.geom1)];
+      const Part pb = geom_part_[static_cast<std::size_t>(c.geom2)];
+      const bool robot_a = pa != Part::kEnvironment && pa != Part::kObject;
+      const bool robot_b = pb != Part::kEnvironment && pb != Part::kObject;
       if (robot_a == robot_b) continue;
       mjtNum f[6];
       mj_contactForce(model_.get(), data_.get(), i, f);
-      if ((robot_a ? b : a) == Part::kEnvironment) {
+      if ((robot_a ? pb : pa) == Part::kEnvironment) {
         env += f[0];
         env_contact = i;
       } else {
@@ -402,12 +427,19 @@ trial::MotionStatus TrialCell::move_linear(const Eigen::Isometry3d& X_world_tcp,
       }
     }
     if (env > force_limit_n || obj > force_limit_n) {
-      arm_->hold();
       if (contact) {
         contact->with_environment = env > force_limit_n;
         contact->force_n = contact->with_environment ? env : obj;
         contact->what = contact_text(contact->with_environment ? env_contact : obj_contact);
       }
+      // stopl at the descent's acceleration: the arm goes on along the way
+      // until its speed is spent.
+      while (v > 0.0 && travelled < distance) {
+        v = std::max(0.0, v - a);
+        travelled = std::min(distance, travelled + v * dt);
+        if (!go(travelled / distance, false)) return trial::MotionStatus::kUnreachable;
+      }
+      arm_->hold();
       return trial::MotionStatus::kContact;
     }
   }

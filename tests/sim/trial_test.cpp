@@ -6,6 +6,8 @@
 #include "binpick/sim/cell.hpp"
 #include "binpick/sim/trial_cell.hpp"
 #include "binpick/bench/experiment.hpp"
+#include "binpick/driver/arm.hpp"
+#include "binpick/driver/urscript.hpp"
 
 namespace binpick {
 namespace {
@@ -184,6 +186,45 @@ TEST(TrialCell, TheArmMovesByAJointSolutionClearOfTheBin) {
   ASSERT_NE(swung, all.end());
   cell->sim_arm().set_joints(*swung);
   EXPECT_GT(robot_in_environment(*cell), 0);
+}
+
+// The guarded descent moves as the real cell's driver moves it (a URScript
+// speedl at 0.1 m/s, ramped at 0.5 m/s^2, the last stretch slowing), with
+// the driver's own numbers; the unguarded moves at their own speed.
+TEST(TrialCell, TheGuardedDescentMovesAsTheRealCellsDriverDoes) {
+  const sim::TrialCellConfig sim_cell;
+  const driver::ArmConfig real_cell;
+  EXPECT_EQ(sim_cell.descent_speed_m_s, real_cell.descent_speed_m_s);
+  EXPECT_EQ(sim_cell.descent_accel_m_s2, real_cell.descent_accel_m_s2);
+  EXPECT_EQ(sim_cell.descent_slowdown_s, driver::urscript::kDescentSlowdown_s);
+
+  sim::SceneSpec spec;
+  spec.environment = "table";
+  spec.objects = {{"soap_bar", "soap_bar_00", {0.45, 0.2, 0.02}, Eigen::Quaterniond::Identity()}};
+  sim::TrialCell cell(spec, catalog(), {});
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(0.45, -0.1, 0.35);
+  // Descents of 0.1 and 0.2 m through nothing: they differ by 0.1 m at the
+  // cruising speed; the ramp and the slowing add the same to both.
+  double took[2] = {0.0, 0.0};
+  for (int i = 0; i < 2; ++i) {
+    ASSERT_EQ(cell.move_to(X), trial::MotionStatus::kDone);
+    Eigen::Isometry3d low = X;
+    low.translation().z() -= 0.1 * (i + 1);
+    const double t0 = cell.time_s();
+    trial::ContactReport contact;
+    ASSERT_EQ(cell.move_linear(low, 60.0, &contact), trial::MotionStatus::kDone) << contact.what;
+    took[i] = cell.time_s() - t0;
+    EXPECT_LT((cell.tcp().translation() - low.translation()).norm(), 0.002);
+  }
+  EXPECT_NEAR(took[1] - took[0], 0.1 / real_cell.descent_speed_m_s, 0.01);
+  EXPECT_GT(took[0], 1.0);
+  EXPECT_LT(took[0], 1.5);
+  // The lift is not guarded: minimum jerk at its own peak speed.
+  const double t1 = cell.time_s();
+  ASSERT_EQ(cell.move_linear(X, std::numeric_limits<double>::infinity(), nullptr), trial::MotionStatus::kDone);
+  EXPECT_NEAR(cell.time_s() - t1, 1.875 * 0.2 / sim_cell.linear_speed_m_s, 0.01);
 }
 
 // The referee names the object under a grasp's centre, not the object whose

@@ -66,6 +66,9 @@ enum class GuardedOutcome : int {
 /// the force at the stop [N] to an output double register, for the RTDE
 /// client to read: output_int_register_<status_register> and
 /// output_double_register_<force_register>.
+/// A guarded descent takes its last stretch at distance left / this [s].
+inline constexpr double kDescentSlowdown_s = 0.1;
+
 struct GuardedDescent {
   std::array<double, 3> target_m{};  ///< where the TCP goes, base frame [m]
   double speed_m_s = 0.02;           ///< (0, 0.25]

@@ -23,7 +23,15 @@ namespace binpick::sim {
 
 struct TrialCellConfig {
   ArmLimits limits{3.14, 6.0};        ///< joint moves
-  double linear_speed_m_s = 0.5;      ///< straight TCP moves (descent, lift): their peak speed (minimum jerk: 1.875 x the mean), (0, 2]
+  double linear_speed_m_s = 0.5;      ///< straight TCP moves without a guard (the lift): their peak speed (minimum jerk: 1.875 x the mean), (0, 2]
+  /// The guarded descent moves as the real cell's does (the driver's
+  /// urscript::guarded_descent, with driver::ArmConfig's numbers): speedl
+  /// towards the target at descent_speed_m_s, ramped at descent_accel_m_s2,
+  /// the last stretch at distance / descent_slowdown_s; on contact, stopl
+  /// at descent_accel_m_s2.
+  double descent_speed_m_s = 0.1;     ///< [m/s], (0, 0.25]
+  double descent_accel_m_s2 = 0.5;    ///< [m/s^2], (0, 5]
+  double descent_slowdown_s = 0.1;    ///< [s], (0, 1]
   double gripper_timeout_s = 1.0;     ///< longest wait for the fingers to stop after the command arrives, (0, 10]
   double gripper_speed_m_s = 0.15;    ///< how fast the opening changes, [0.02, 0.15] (2F-85: 20-150 mm/s)
   double holding_min_opening_m = 0.002;  ///< closed wider than this = "holding", [0, 0.085]
