@@ -393,7 +393,9 @@ trial::MotionStatus TrialCell::move_linear(const Eigen::Isometry3d& X_world_tcp,
   // The real cell's guarded descent (urscript::guarded_descent): each step
   // the commanded speed goes towards descent_speed_m_s (the last stretch
   // towards distance left / descent_slowdown_s) by at most the acceleration;
-  // arrived within the driver's 0.5 mm, or stopped on contact.
+  // arrived within the driver's 0.5 mm, or stopped on contact. The distance
+  // is the commanded way's (the servos follow it), where the URScript reads
+  // the actual TCP.
   constexpr double kTolerance_m = 0.0005;  // urscript::GuardedDescent::tolerance_m
   if (distance < kTolerance_m) return trial::MotionStatus::kDone;
   const double a = config_.descent_accel_m_s2 * dt;
