@@ -366,9 +366,12 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
     out.blocker.clear();
     out.by_cell = false;
     for (std::size_t i = 0; out.blocker.empty() && i < world.size(); ++i) {
-      // A shape the fingertips pass over by less than the clearance is in the way.
-      if (shape_top[i] < tip_z - g || (shape_centre[i] - centre).norm() > shape_radius[i] + reach) continue;
-      const auto& tips = footprint(i, tip_z - g);
+      // A shape the fingertips pass over by less than the clearance is in the way;
+      // the floor (the bin's or the table's top) only under them, as the
+      // attempt's floor rule already keeps them floor_clearance_m above it.
+      const double gi = shapes_[i].object < 0 && shape_top[i] <= ws.floor_z_m + 1e-3 ? 0.0 : g;
+      if (shape_top[i] < tip_z - gi || (shape_centre[i] - centre).norm() > shape_radius[i] + reach) continue;
+      const auto& tips = footprint(i, tip_z - gi);
       const bool finger = overlaps(tips, fingers[0]) || overlaps(tips, fingers[1]);
       if (finger || overlaps(footprint(i, tip_z + config_.palm_above_tip_m), palm) ||
           overlaps(footprint(i, tip_z + config_.coupling_above_tip_m), coupling)) {

@@ -60,6 +60,21 @@ TEST(Oracle, PicksABoxACylinderAndASphereAlone) {
   }
 }
 
+// A marker (136 x 16 mm) lying on the table or the bin's floor: the
+// attempt's floor rule puts the fingertips 2 mm above the floor, and the
+// oracle's 3 mm clearance is for what the fingers pass over, not the floor
+// under them (it refused every pose with "a finger on table").
+TEST(Oracle, GraspsAThinObjectLyingOnTheFloor) {
+  for (const std::string environment : {"table", "bin"}) {
+    auto cell = alone("marker", environment, 1);
+    sim::OraclePlanner oracle(*cell);
+    trial::Cell c = cell->cell();
+    c.planner = &oracle;
+    const trial::AttemptRecord r = trial::run_attempt(c, {paper_plan(), 1, "oracle", {}, 0.0}, oracle_attempt(), 1);
+    EXPECT_EQ(r.outcome, trial::Outcome::kSuccess) << environment << ": " << trial::to_string(r.outcome) << " " << r.reason;
+  }
+}
+
 TEST(Oracle, ClosesAcrossTheNarrowestExtentAtTheTop) {
   auto cell = alone("soap_bar", "table", 3);  // 95 x 60 x 33 mm, lying flat
   sim::OraclePlanner oracle(*cell);
