@@ -12,13 +12,15 @@ paper: {not: 11, op: 10, mt: 12, alpha: 90.9, beta: 91.67}
 k: {min: 6, max: 12}          # the paper: 6 to 12 in clutter, whatever the count
 repeats: 10
 pool:
-  # Objects an 85 mm two-finger gripper can hold from above in their
-  # resting pose with 5 mm to spare on each side (middle dimension at most
-  # 75 mm) and that stand above the paper's 25 mm depth margin (smallest
-  # dimension at least 25 mm): 16 of the 50. README: "Which objects the
-  # experiments use".
-  max_middle_dimension_m: 0.075
-  min_smallest_dimension_m: 0.025
+  # The objects the cell can pick from above: those the oracle picks alone
+  # in at least 97 % of their resting poses (results/objects.md and
+  # results/objects_outside_pool.md) and that stand above the paper's 25 mm
+  # depth margin (the marker, the mouse trap and the pencil box, which the
+  # oracle picks too, are thinner): 17 of the 50, in the catalogue's order.
+  # README: "Which objects the experiments use".
+  names: [tennis_ball_can, water_bottle, soap_bar, toothbrush_pack, dry_erase_eraser, bottle_brush,
+          flashlight, baseball, light_bulb, deodorant_stick, foil_roll, brush, stapler, banana,
+          spray_can, screwdriver, toy_car]
 limits: {max_attempts: 0, max_consecutive_failures: 5}   # 0: 2 x objects + 2
 plan:
   # The paper's parameters: l_v 30 px, depth margin 0.025 m, camera at 1.3 m

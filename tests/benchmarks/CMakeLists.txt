@@ -6,4 +6,4 @@ target_link_libraries(plan_benchmark PRIVATE binpick::core binpick::synthetic be
                       binpick_warnings)
 
 add_executable(sim_benchmark sim_benchmark.cpp)
-target_link_libraries(sim_benchmark PRIVATE binpick::sim binpick::synthetic benchmark::benchmark binpick_warnings)
+target_link_libraries(sim_benchmark PRIVATE binpick::sim binpick::experiments binpick::synthetic benchmark::benchmark binpick_warnings)

@@ -5,6 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "binpick/bench/experiment.hpp"
 #include "binpick/sim/arm.hpp"
 #include "binpick/sim/cell.hpp"
 #include "binpick/sim/kinect_noise.hpp"
@@ -141,8 +142,7 @@ void BM_PhysicsTrialPile20(benchmark::State& state) {
   sim::SceneGenConfig scene;
   scene.environment = "bin";
   scene.objects = 20;
-  scene.max_middle_dimension_m = 0.075;
-  scene.min_smallest_dimension_m = 0.025;
+  scene.pool = bench::read_experiment(bench::experiment_path("table1_2_clutter_wood_20")).scene.pool;
   sim::TrialCellConfig config;
   config.sleep.enabled = state.range(0) == 1;
   auto cell = sim::generate_scene(scene, catalog, 1, config);

@@ -2,6 +2,8 @@
 // attempt on MuJoCo, the runner on threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "binpick/objects/catalog.hpp"
 #include "binpick/sim/cell.hpp"
 #include "binpick/sim/trial_cell.hpp"
@@ -82,14 +84,39 @@ Separation separation(const sim::TrialCell& cell) {
   return s;
 }
 
+// The experiments' pool, as the shipped experiment files name it.
+std::vector<std::string> experiments_pool() {
+  return bench::read_experiment(bench::experiment_path("table2_1_separated_red_15")).scene.pool;
+}
+
+// Every shipped experiment reads and draws from one pool, named object by
+// object (the oracle's isolation table decides it, not a formula): the 17
+// the oracle picks alone in at least 97 % of their poses, none thinner than
+// the paper's 25 mm depth margin, which every experiment keeps.
+TEST(SceneGeneration, TheExperimentsDrawFromOnePoolAboveTheDepthMargin) {
+  const std::vector<std::string> pool = experiments_pool();
+  EXPECT_EQ(pool.size(), 17u);
+  EXPECT_NE(std::find(pool.begin(), pool.end(), "tennis_ball_can"), pool.end());
+  const std::vector<std::string> names = bench::experiment_names();
+  EXPECT_EQ(names.size(), 10u);
+  for (const std::string& name : names) {
+    const bench::Experiment e = bench::read_experiment(bench::experiment_path(name));
+    EXPECT_EQ(e.scene.pool, pool) << name;
+    EXPECT_DOUBLE_EQ(e.plan.filter.depth_margin_m, 0.025) << name;
+    const auto drawn = sim::resolve_pool(e.scene, catalog());
+    EXPECT_EQ(drawn.size(), pool.size()) << name;
+    for (const objects::CatalogEntry* entry : drawn)
+      EXPECT_GE(entry->dimensions_m.minCoeff(), e.plan.filter.depth_margin_m) << name << ": " << entry->name;
+  }
+}
+
 // A separated scene in the bin drawn from the experiments' pool.
 sim::SceneGenConfig separated_pool_in_bin(int objects) {
   sim::SceneGenConfig c;
   c.environment = "bin";
   c.arrangement = sim::Arrangement::kSeparated;
   c.objects = objects;
-  c.max_middle_dimension_m = 0.075;
-  c.min_smallest_dimension_m = 0.025;
+  c.pool = experiments_pool();
   return c;
 }
 
@@ -110,12 +137,13 @@ TEST(SceneGeneration, SeparatedObjectsKeepTheirGap) {
 
 // 15 of the pool's objects in the bin: placed largest first, few touch (the
 // old order, smallest and largest at random, had 31 % touching on the Table
-// II scenes); asked to keep 30 mm from the walls, they do (less what they
-// slide while settling).
+// II scenes; seeds 1-30 now 12 %, most scenes none and a few, whose
+// footprints had to shrink, up to 10); asked to keep 30 mm from the walls,
+// they do (less what they slide while settling).
 TEST(SceneGeneration, SeparatedObjectsArePlacedLargestFirstAndKeepOffTheWalls) {
   sim::SceneGenConfig c = separated_pool_in_bin(15);
   int touching = 0, objects = 0;
-  for (std::uint64_t seed : {1, 2, 3}) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     touching += separation(*sim::generate_scene(c, catalog(), seed, {})).touching;
     objects += c.objects;
   }
