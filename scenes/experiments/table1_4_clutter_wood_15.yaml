@@ -12,15 +12,17 @@ paper: {not: 15, op: 14, mt: 16, alpha: 93.33, beta: 93.75}
 k: {min: 6, max: 12}          # the paper: 6 to 12 in clutter, whatever the count
 repeats: 10
 pool:
-  # The objects the cell can pick from above: those the oracle picks alone
-  # in at least 97 % of their resting poses (results/objects.md and
-  # results/objects_outside_pool.md) and that stand above the paper's 25 mm
-  # depth margin (the marker, the mouse trap and the pencil box, which the
-  # oracle picks too, are thinner): 17 of the 50, in the catalogue's order.
-  # README: "Which objects the experiments use".
-  names: [tennis_ball_can, water_bottle, soap_bar, toothbrush_pack, dry_erase_eraser, bottle_brush,
-          flashlight, baseball, light_bulb, deodorant_stick, foil_roll, brush, stapler, banana,
-          spray_can, screwdriver, toy_car]
+  # Decided from the oracle's isolation table (results/objects.md,
+  # results/objects_outside_pool.md): the objects it picks alone in at least
+  # 97 % of their resting poses, less the marker, the mouse trap and the
+  # pencil box (thinner than the paper's 25 mm depth margin: stage 2 cannot
+  # see them) and the tennis ball can (standing 245 mm tall it took 24 of
+  # the oracle's 52 Table I collisions and met the arm's wrist in 159
+  # attempts: results/pool_with_tennis_ball_can/). 16 of the 50, in the
+  # catalogue's order. README: "Which objects the experiments use".
+  names: [water_bottle, soap_bar, toothbrush_pack, dry_erase_eraser, bottle_brush, flashlight,
+          baseball, light_bulb, deodorant_stick, foil_roll, brush, stapler, banana, spray_can,
+          screwdriver, toy_car]
 limits: {max_attempts: 0, max_consecutive_failures: 5}   # 0: 2 x objects + 2
 plan:
   # The paper's parameters: l_v 30 px, depth margin 0.025 m, camera at 1.3 m

@@ -90,13 +90,15 @@ std::vector<std::string> experiments_pool() {
 }
 
 // Every shipped experiment reads and draws from one pool, named object by
-// object (the oracle's isolation table decides it, not a formula): the 17
-// the oracle picks alone in at least 97 % of their poses, none thinner than
-// the paper's 25 mm depth margin, which every experiment keeps.
+// object (the oracle's isolation table decides it, not a formula): the 16
+// the oracle picks alone in every pose, none thinner than the paper's 25 mm
+// depth margin, which every experiment keeps, and not the tennis ball can
+// (picked alone, but in the scenes the fingers of its neighbours' grasps and
+// the arm's wrist meet it; README, "Objects").
 TEST(SceneGeneration, TheExperimentsDrawFromOnePoolAboveTheDepthMargin) {
   const std::vector<std::string> pool = experiments_pool();
-  EXPECT_EQ(pool.size(), 17u);
-  EXPECT_NE(std::find(pool.begin(), pool.end(), "tennis_ball_can"), pool.end());
+  EXPECT_EQ(pool.size(), 16u);
+  EXPECT_EQ(std::find(pool.begin(), pool.end(), "tennis_ball_can"), pool.end());
   const std::vector<std::string> names = bench::experiment_names();
   EXPECT_EQ(names.size(), 10u);
   for (const std::string& name : names) {
@@ -137,7 +139,7 @@ TEST(SceneGeneration, SeparatedObjectsKeepTheirGap) {
 
 // 15 of the pool's objects in the bin: placed largest first, few touch (the
 // old order, smallest and largest at random, had 31 % touching on the Table
-// II scenes; seeds 1-30 now 12 %, most scenes none and a few, whose
+// II scenes; seeds 1-30 now 10 %, most scenes none and a few, whose
 // footprints had to shrink, up to 10); asked to keep 30 mm from the walls,
 // they do (less what they slide while settling).
 TEST(SceneGeneration, SeparatedObjectsArePlacedLargestFirstAndKeepOffTheWalls) {
