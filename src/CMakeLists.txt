@@ -64,7 +64,7 @@ target_link_libraries(binpick_io
 
 # binpick::experiments — experiment files and the runner that plays them in
 # the simulated cell on every core (binpick::trial's loop over binpick::sim).
-add_library(binpick_experiments bench/experiment.cpp)
+add_library(binpick_experiments bench/experiment.cpp bench/sweep.cpp)
 add_library(binpick::experiments ALIAS binpick_experiments)
 target_include_directories(binpick_experiments PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(binpick_experiments PUBLIC binpick::trial binpick::sim binpick::io

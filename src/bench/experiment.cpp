@@ -1,6 +1,8 @@
 #include "binpick/bench/experiment.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <exception>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -89,6 +91,13 @@ nlohmann::json Experiment::to_json() const {
     j["min_gap_m"] = scene.min_gap_m;
     j["wall_gap_m"] = scene.wall_gap_m;
   }
+  if (scene.drop_spread != 1.0) j["drop_spread"] = scene.drop_spread;  // written only where set: old files' bytes stay
+  if (scene.keep_first) j["keep_first"] = true;
+  if (!grid.empty()) {
+    nlohmann::json g = nlohmann::json::array();
+    for (const auto& [key, value] : grid) g.push_back({key, value});
+    j["grid"] = g;
+  }
   j["pool"] = {{"names", scene.pool},
                {"max_middle_dimension_m", scene.max_middle_dimension_m},
                {"min_smallest_dimension_m", scene.min_smallest_dimension_m}};
@@ -113,23 +122,39 @@ nlohmann::json Experiment::to_json() const {
   return j;
 }
 
-Experiment read_experiment(const std::string& path) {
-  if (!fs::is_regular_file(path)) throw io::InputError(path, "no such experiment file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw io::InputError(path, io::detail::yaml_error_text(e));
-  }
-  check_keys(path, "", root,
-             {"name", "title", "table", "label", "environment", "arrangement", "objects", "planners", "repeats", "seed",
-              "paper", "k", "pool", "limits", "attempt", "sleep", "plan", "min_gap_m", "wall_gap_m"});
+namespace {
+
+// An experiment from its YAML (a file's, a grid point's or a sweep's copy):
+// `path` names it in messages; `stem`, when set, is the name it must have
+// (a file's stem); `copy`: a sweep's copy, which also carries its source and
+// grid.
+Experiment parse_experiment(const YAML::Node& root, const std::string& path, const std::optional<std::string>& stem,
+                            bool copy) {
+  std::set<std::string> keys = {"name",  "title", "table", "label",     "environment", "arrangement", "objects",
+                                "planners", "repeats", "seed", "paper", "k", "pool", "limits", "attempt", "sleep",
+                                "plan", "min_gap_m", "wall_gap_m", "drop_spread", "keep_first"};
+  if (copy) keys.insert({"source", "grid"});
+  check_keys(path, "", root, keys);
   Experiment e;
   e.source = path;
-  e.name = fs::path(path).stem().string();
+  if (stem) e.name = *stem;
   optional_field(root, "name", e.name, [&](const YAML::Node& n) { return to_string_value(path, "name", n); });
-  if (e.name != fs::path(path).stem().string())
-    fail(path, "name", root["name"], "must be the file's stem '" + fs::path(path).stem().string() + "', got '" + e.name + "'");
+  if (stem && e.name != *stem)
+    fail(path, "name", root["name"], "must be the file's stem '" + *stem + "', got '" + e.name + "'");
+  if (copy) {
+    optional_field(root, "source", e.source, [&](const YAML::Node& n) { return to_string_value(path, "source", n); });
+    if (const YAML::Node g = root["grid"]) {
+      if (!g.IsSequence()) fail(path, "grid", g, "expected a list of [key, value] pairs");
+      for (std::size_t i = 0; i < g.size(); ++i) {
+        if (!g[i].IsSequence() || g[i].size() != 2) fail(path, "grid", g[i], "expected a [key, value] pair");
+        e.grid.emplace_back(to_string_value(path, "grid", g[i][0]), to_string_value(path, "grid", g[i][1]));
+      }
+    }
+  }
+  optional_field(root, "drop_spread", e.scene.drop_spread,
+                 [&](const YAML::Node& n) { return to_double(path, "drop_spread", n); });
+  optional_field(root, "keep_first", e.scene.keep_first,
+                 [&](const YAML::Node& n) { return to_bool(path, "keep_first", n); });
   optional_field(root, "title", e.title, [&](const YAML::Node& n) { return to_string_value(path, "title", n); });
   optional_field(root, "table", e.table, [&](const YAML::Node& n) { return to_string_value(path, "table", n); });
   optional_field(root, "label", e.label, [&](const YAML::Node& n) { return to_string_value(path, "label", n); });
@@ -235,6 +260,136 @@ Experiment read_experiment(const std::string& path) {
   return e;
 }
 
+YAML::Node load_yaml_file(const std::string& path) {
+  if (!fs::is_regular_file(path)) throw io::InputError(path, "no such experiment file");
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw io::InputError(path, io::detail::yaml_error_text(e));
+  }
+}
+
+}  // namespace
+
+Experiment read_experiment(const std::string& path) {
+  return parse_experiment(load_yaml_file(path), path, fs::path(path).stem().string(), false);
+}
+
+Experiment experiment_from_json(const nlohmann::json& j, const std::string& where) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(j.dump());  // JSON is YAML
+  } catch (const YAML::Exception& e) {
+    throw io::InputError(where, io::detail::yaml_error_text(e));
+  }
+  return parse_experiment(root, where, std::nullopt, true);
+}
+
+GridAxis parse_grid_axis(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw std::invalid_argument("--grid '" + text + "': expected KEY=VALUE[,VALUE...]");
+  GridAxis axis;
+  axis.key = text.substr(0, eq);
+  if (!std::regex_match(axis.key, std::regex("[a-z_]+(\\.[a-z_]+)*")))
+    throw std::invalid_argument("--grid '" + text + "': the key must be dotted names like plan.gdi.score");
+  int depth = 0;
+  std::string value;
+  for (const char c : text.substr(eq + 1)) {
+    if (c == '[' || c == '{') ++depth;
+    if (c == ']' || c == '}') --depth;
+    if (c == ',' && depth == 0) {
+      axis.values.push_back(value);
+      value.clear();
+    } else {
+      value += c;
+    }
+  }
+  axis.values.push_back(value);
+  std::set<std::string> seen;
+  for (const auto& v : axis.values) {
+    if (v.empty()) throw std::invalid_argument("--grid '" + text + "': an empty value");
+    if (!seen.insert(v).second) throw std::invalid_argument("--grid '" + text + "': '" + v + "' twice");
+  }
+  return axis;
+}
+
+namespace {
+
+// The name part of a grid point: lower case, [a-z0-9_].
+std::string name_part(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const char l = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    out += (std::isalnum(static_cast<unsigned char>(l)) ? l : '_');
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Experiment> expand_grid(const std::string& path, const std::vector<GridAxis>& axes) {
+  const YAML::Node file = load_yaml_file(path);
+  const std::string stem = fs::path(path).stem().string();
+  if (axes.empty()) return {parse_experiment(file, path, stem, false)};
+  std::set<std::string> keys;
+  for (const auto& axis : axes)
+    if (!keys.insert(axis.key).second) throw io::InputError(path, "--grid: the key '" + axis.key + "' twice");
+  std::vector<Experiment> out;
+  std::set<std::string> names;
+  std::vector<std::size_t> index(axes.size(), 0);
+  while (true) {
+    YAML::Node root = YAML::Clone(file);
+    if (!root.IsMap()) fail(path, "", root, "expected a mapping, got " + io::detail::describe_node(root));
+    std::string name = stem, point;
+    std::vector<std::pair<std::string, std::string>> grid;
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      const std::string& value = axes[a].values[index[a]];
+      // Walk the dotted key, making the mappings it needs.
+      std::vector<std::string> parts;
+      std::stringstream ss(axes[a].key);
+      for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+      std::vector<YAML::Node> chain{root};
+      for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+        YAML::Node next = chain.back()[parts[i]];
+        if (!next.IsDefined() || next.IsNull()) next = YAML::Node(YAML::NodeType::Map);
+        if (!next.IsMap())
+          fail(path, axes[a].key, next, "--grid: '" + parts[i] + "' is not a mapping in the file");
+        chain.back()[parts[i]] = next;
+        chain.push_back(next);
+      }
+      YAML::Node v;
+      try {
+        v = YAML::Load(value);
+      } catch (const YAML::Exception& e) {
+        throw io::InputError(path, "--grid " + axes[a].key + "=" + value + ": " + io::detail::yaml_error_text(e));
+      }
+      chain.back()[parts.back()] = v;
+      grid.emplace_back(axes[a].key, value);
+      name += "__" + name_part(axes[a].key) + "_" + name_part(value);
+      point += (point.empty() ? "" : ", ") + axes[a].key + "=" + value;
+    }
+    if (root["name"]) root["name"] = name;
+    Experiment e = parse_experiment(root, path + " (grid point " + point + ")", name, false);
+    e.source = path;
+    e.grid = grid;
+    e.table = "extra";
+    e.title += " [" + point + "]";
+    e.label += " [" + point + "]";
+    if (!names.insert(e.name).second)
+      throw io::InputError(path, "--grid: two points are both named " + e.name + " (values that differ only in punctuation)");
+    out.push_back(e);
+    // The next point: the last axis fastest.
+    std::size_t a = axes.size();
+    while (a > 0) {
+      --a;
+      if (++index[a] < axes[a].values.size()) break;
+      index[a] = 0;
+      if (a == 0) return out;
+    }
+  }
+}
+
 std::vector<std::string> experiment_names() {
   std::vector<std::string> names;
   const fs::path dir = fs::path(sim::data_dir()) / "scenes" / "experiments";
@@ -312,6 +467,8 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
   const int cv_threads = cv::getNumThreads();
   if (threads > 1) cv::setNumThreads(1);
   std::atomic<std::size_t> next{0};
+  std::mutex failure_mutex;
+  std::exception_ptr failure;  // the first on_record exception
   auto work = [&]() {
     for (std::size_t i = next++; i < jobs.size(); i = next++) {
       const RunJob& job = jobs[i];
@@ -369,6 +526,15 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
       run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (options.progress && static_cast<int>(run.attempts.size()) < e.scene.objects + 1)
         options.progress->add_total(static_cast<int>(run.attempts.size()) - (e.scene.objects + 1));
+      if (options.on_record) {
+        try {
+          options.on_record(job, run);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(failure_mutex);
+          if (!failure) failure = std::current_exception();
+          next = jobs.size();  // no new runs
+        }
+      }
     }
   };
   std::vector<std::thread> pool;
@@ -376,6 +542,7 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
   work();
   for (auto& t : pool) t.join();
   if (threads > 1) cv::setNumThreads(cv_threads);
+  if (failure) std::rethrow_exception(failure);
   return records;
 }
 

@@ -2,12 +2,15 @@
 // simulated cell, their logs, tables and pictures.
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include <opencv2/imgproc.hpp>
@@ -19,6 +22,7 @@
 #include "binpick/io/results_io.hpp"
 #include "binpick/sim/cell.hpp"
 #include "binpick/bench/experiment.hpp"
+#include "binpick/bench/sweep.hpp"
 #include "binpick/version.hpp"
 #include "cli/commands.hpp"
 
@@ -41,6 +45,17 @@ struct TrialOptions {
   int attempts_objects = 0;        // objects try: clutter size
   bool no_sleep = false;           // every object simulated all the time
   int poses = 10;                  // reproduce, objects isolation: resting poses per object and environment
+  // Batches (sweep, reproduce):
+  std::vector<std::string> experiments;  // sweep: names, files or "all"
+  std::vector<std::string> planners;     // sweep: only these planners
+  std::vector<std::string> grid;         // sweep: KEY=V1,V2
+  std::string resume;              // the sweep's folder to go on with
+  std::string shard = "0/1";       // I/N: every N-th run from the I-th
+  bool slurm = false;              // write the sbatch scripts instead of running
+  bool submit = false;             // and submit them
+  int tasks = 4;                   // array tasks
+  int cpus_per_task = 1;
+  std::string partition, time_limit;
 };
 
 // Records the overview camera of one cell at 15 frames per simulated second.
@@ -115,29 +130,6 @@ std::vector<bench::Experiment> isolation_experiments(const std::vector<std::stri
   return out;
 }
 
-int isolation_runs(const std::vector<bench::Experiment>& isolation) {
-  int n = 0;
-  for (const auto& e : isolation) n += e.repeats * static_cast<int>(e.planners.size());
-  return n;
-}
-
-// What the isolation runs are, for objects.md.
-std::vector<trial::IsolationInput> isolation_inputs(const std::vector<bench::Experiment>& isolation,
-                                                    const std::vector<trial::RunRecord>& runs,
-                                                    const std::set<std::string>& pool) {
-  std::vector<trial::IsolationInput> out;
-  for (const auto& e : isolation) {
-    trial::IsolationInput in;
-    in.object = e.scene.pool.front();
-    in.environment = e.scene.environment;
-    in.in_pool = pool.count(in.object) > 0;
-    for (const auto& r : runs)
-      if (r.experiment == e.name) in.runs.push_back(r);
-    out.push_back(std::move(in));
-  }
-  return out;
-}
-
 // The objects the experiments draw.
 std::set<std::string> pool_of(const std::vector<bench::Experiment>& experiments, const objects::Catalog& catalog) {
   std::set<std::string> names;
@@ -146,122 +138,105 @@ std::set<std::string> pool_of(const std::vector<bench::Experiment>& experiments,
   return names;
 }
 
-constexpr double kOracleTarget = 0.97;  // issue 10: the oracle alone on every pool object
+objects::Catalog load_catalog(const std::string& path) {
+  if (path.empty()) return objects::read_catalog(objects::builtin_catalog_path(sim::data_dir()));
+  return objects::read_catalog(objects::catalog_file(path));
+}
 
-// Runs the experiments, and the isolation table's after them (`pool`: which
-// of its objects the experiments draw), and writes every results file
-// together.
-int run_and_write(std::vector<bench::Experiment> experiments, const TrialOptions& o, const std::string& command,
-                  const std::string& who, const objects::Catalog& catalog,
-                  std::vector<trial::RunRecord>* records = nullptr,
-                  std::vector<bench::Experiment> isolation = {}, const std::set<std::string>& pool = {}) {
-  if (o.no_sleep) {
+// A sweep's catalogue: the built-in one, a user's, or (objects try) the
+// built-in one with the user's object added.
+objects::Catalog sweep_catalog(const bench::Sweep& sweep) {
+  objects::Catalog catalog = load_catalog(sweep.catalog);
+  if (sweep.try_object.empty() || sweep.catalog.empty()) return catalog;
+  const objects::CatalogEntry* entry = catalog.find(sweep.try_object);
+  if (!entry) throw io::InputError(catalog.folder, "no object '" + sweep.try_object + "'");
+  objects::Catalog merged = load_catalog("");
+  merged.objects.erase(std::remove_if(merged.objects.begin(), merged.objects.end(),
+                                      [&](const objects::CatalogEntry& x) { return x.name == entry->name; }),
+                       merged.objects.end());
+  // Built-in files are relative to the built-in folder; the object's to its own.
+  objects::CatalogEntry moved = *entry;
+  const fs::path rel = fs::relative(fs::path(catalog.folder), fs::path(merged.folder));
+  moved.visual_file = (rel / entry->visual_file).lexically_normal().string();
+  for (auto& f : moved.collision_files) f = (rel / f).lexically_normal().string();
+  merged.objects.push_back(moved);
+  return merged;
+}
+
+// The command as the plan's provenance: the program's name and the options
+// that choose the runs, without those that only say where and how they run
+// (--out, --threads, --shard, --slurm and its options, -q), so that a batch,
+// its shards and its resumptions carry one command and make the same bytes.
+std::string plan_command(const std::string& command) {
+  static const std::set<std::string> with_value = {"--out", "--threads", "--shard", "--tasks",
+                                                   "--cpus-per-task", "--partition", "--time", "--video"};
+  static const std::set<std::string> flags = {"-q", "--quiet", "--slurm", "--submit"};
+  std::istringstream in(command);
+  std::string word, out;
+  bool first = true, skip_next = false;
+  while (in >> word) {
+    if (first) {
+      out = fs::path(word).filename().string();
+      first = false;
+      continue;
+    }
+    if (skip_next) {
+      skip_next = false;
+      continue;
+    }
+    const std::string name = word.substr(0, word.find('='));
+    if (flags.count(word)) continue;
+    if (with_value.count(name)) {
+      skip_next = name == word;  // "--out DIR", not "--out=DIR"
+      continue;
+    }
+    out += " " + word;
+  }
+  return out;
+}
+
+// The plan of a batch: nothing is run or written yet.
+bench::Sweep make_sweep(std::vector<bench::Experiment> experiments, const std::string& command, bool no_sleep,
+                        std::vector<bench::Experiment> isolation = {}, const std::set<std::string>& pool = {}) {
+  if (no_sleep) {
     for (auto& e : experiments) e.sleep.enabled = false;
     for (auto& e : isolation) e.sleep.enabled = false;
   }
-  // Bad input is found before anything runs or is written.
-  for (const auto& e : experiments)
-    for (const auto& name : e.scene.pool)
-      if (!catalog.find(name))
-        throw io::InputError(e.source.empty() ? e.name : e.source,
-                             "pool: no object '" + name + "' in the catalogue " + catalog.folder);
-  std::vector<bench::Experiment> all = experiments;
-  all.insert(all.end(), isolation.begin(), isolation.end());
-  const std::vector<bench::RunJob> jobs = bench::make_jobs(all);
-  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  spdlog::info("{}: {} experiment(s), {} run(s), {} thread(s), results to {}", who, experiments.size(), jobs.size(),
-               threads, o.out);
-  trial::Progress progress(bench::expected_attempts(jobs), who, stderr, -1, spdlog::get_level() > spdlog::level::info);
+  bench::Sweep sweep;
+  sweep.version = kVersion;
+  sweep.git_commit = kGitCommit;
+  sweep.command = plan_command(command);
+  sweep.experiments = std::move(experiments);
+  sweep.isolation = std::move(isolation);
+  sweep.pool.assign(pool.begin(), pool.end());
+  std::set<std::string> names;
+  for (const auto& e : sweep.experiments)
+    if (!names.insert(e.name).second)
+      throw io::InputError(e.source.empty() ? e.name : e.source, "the experiment " + e.name + " is in the sweep twice");
+  return sweep;
+}
 
-  std::mutex mutex;
-  io::OutputSet out;
-  std::unique_ptr<VideoRecorder> video;
-  bench::RunnerOptions ro;
-  ro.threads = threads;
-  ro.progress = &progress;
-  ro.on_cell = [&](const bench::RunJob& job, sim::TrialCell& cell) {
-    if (job.repeat != 0 || job.planner != job.experiment->planners.front()) return;
-    if (job.experiment->name.rfind("alone_", 0) == 0 && !isolation.empty()) return;  // no pictures of each object
-    cv::Mat3b scene = cell.render_rgb("overview");
-    cv::Mat3b top = cell.render_rgb("kinect");
-    cv::Mat3b both;
-    cv::hconcat(scene, top, both);
-    cv::putText(both, job.experiment->name + ": the scene before the first attempt", {12, 28},
-                cv::FONT_HERSHEY_SIMPLEX, 0.7, {255, 255, 255}, 2, cv::LINE_AA);
-    auto png = io::encode_png(both);
-    std::lock_guard<std::mutex> lock(mutex);
-    out.add("pictures/" + job.experiment->name + "__scene.png", std::move(png));
-    if (!o.video.empty() && !video) video = std::make_unique<VideoRecorder>(o.video, cell);
-  };
-  ro.on_first_plan = [&](const bench::RunJob& job, const trial::DepthFrame& frame, const PlanResult& result) {
-    if (job.planner.oracle || job.planner.true_segmentation) return;  // no stages 1-4 to draw
-    if (job.experiment->name.rfind("alone_", 0) == 0 && !isolation.empty()) return;
-    const PlanConfig config = job.planner.configure(job.experiment->plan);
-    const StagePictures pictures = draw_stages(config, PlanInput{frame.depth, frame.camera, frame.roi}, result);
-    auto png = io::encode_png(pictures.overview);
-    std::lock_guard<std::mutex> lock(mutex);
-    out.add(picture_name(job), std::move(png));
-  };
-  if (!o.video.empty()) ro.threads = 1;  // the recorder follows the first run's cell
-  std::vector<trial::RunRecord> runs = bench::run_jobs(jobs, catalog, ro);
-  progress.finish();
-  // The isolation runs come last.
-  const std::vector<trial::RunRecord> alone(runs.begin() + static_cast<std::ptrdiff_t>(runs.size() - isolation_runs(isolation)),
-                                            runs.end());
-  runs.resize(runs.size() - alone.size());
-  if (records) *records = runs;
-  if (video) {
-    video->finish();
-    spdlog::info("wrote {} ({} frames)", o.video, video->frames());
-  }
-
-  trial::ReportProvenance prov;
-  prov.version = kVersion;
-  prov.git_commit = kGitCommit;
-  prov.command = command;
-  nlohmann::json config = nlohmann::json::array();
-  for (const auto& e : experiments) config.push_back(e.to_json());
-  prov.configuration = {{"experiments", config}};
-  std::vector<trial::ExperimentSummaryInput> summaries;
-  for (const auto& e : experiments) {
-    trial::ExperimentSummaryInput s;
-    s.name = e.name;
-    s.table = e.table;
-    s.label = e.label;
-    s.arrangement = sim::to_string(e.scene.arrangement);
-    s.paper = e.paper;
-    for (const auto& r : runs)
-      if (r.experiment == e.name) s.runs.push_back(r);
-    summaries.push_back(std::move(s));
-  }
-  if (!experiments.empty()) {
-    out.add("attempts.csv", trial::attempts_csv(prov, runs));
-    out.add("attempts.jsonl", trial::attempts_jsonl(prov, runs));
-    out.add("runs.csv", trial::runs_csv(prov, runs));
-    out.add("tables.md", trial::tables_markdown(prov, summaries));
-    out.add("gap.md", trial::gap_markdown(prov, summaries));
-  }
-  if (!isolation.empty()) {
-    out.add("objects.md", trial::isolation_markdown(prov, isolation_inputs(isolation, alone, pool), kOracleTarget));
-    out.add("objects_attempts.csv", trial::attempts_csv(prov, alone));
-  }
-  nlohmann::json info = {{"tool", "binpick"}, {"version", kVersion}, {"git_commit", kGitCommit}, {"command", command},
-                         {"threads", threads}, {"configuration", prov.configuration}};
-  out.add("experiments.json", info.dump(2) + "\n");
-  out.commit(o.out);
-
-  // A short summary on stdout.
+// A short summary on stdout; the number of runs that ended in an error.
+int print_summary(const bench::Sweep& sweep, const std::vector<trial::RunRecord>& runs, const std::string& who,
+                  const std::string& dir) {
   int errors = 0;
-  for (const auto& s : summaries) {
+  for (const auto& e : sweep.experiments) {
+    std::vector<std::string> planners;
     std::map<std::string, std::vector<const trial::RunRecord*>> by_planner;
-    for (const auto& r : s.runs) by_planner[r.planner].push_back(&r);
-    for (const auto& [planner, rs] : by_planner) {
+    for (const auto& r : runs) {
+      if (r.experiment != e.name) continue;
+      if (!by_planner.count(r.planner)) planners.push_back(r.planner);
+      by_planner[r.planner].push_back(&r);
+    }
+    std::sort(planners.begin(), planners.end());
+    for (const auto& planner : planners) {
+      const auto& rs = by_planner[planner];
       std::vector<double> alpha, beta, gsr;
       int cleared = 0;
       for (const auto* r : rs) {
         if (r->end == trial::RunEnd::kError) {
           ++errors;
-          std::cerr << who << ": " << s.name << " " << planner << " repeat " << r->repeat + 1 << ": error: " << r->error << "\n";
+          std::cerr << who << ": " << e.name << " " << planner << " repeat " << r->repeat + 1 << ": error: " << r->error << "\n";
           continue;
         }
         const trial::RunMetrics m = trial::metrics(*r);
@@ -272,29 +247,65 @@ int run_and_write(std::vector<bench::Experiment> experiments, const TrialOptions
       }
       const trial::MeanCi a = trial::mean_ci95(alpha), b = trial::mean_ci95(beta), g = trial::mean_ci95(gsr);
       std::printf("%-34s %-15s alpha %5.1f%% +- %4.1f  beta %5.1f%% +- %4.1f  GSR %5.1f%%  cleared %d/%zu\n",
-                  s.name.c_str(), planner.c_str(), a.mean, a.half_width, b.mean, b.half_width, g.mean, cleared,
+                  e.name.c_str(), planner.c_str(), a.mean, a.half_width, b.mean, b.half_width, g.mean, cleared,
                   rs.size());
     }
   }
-  if (!isolation.empty()) {
-    const auto inputs = isolation_inputs(isolation, alone, pool);
+  if (!sweep.isolation.empty()) {
+    std::map<std::string, std::string> object_of;  // isolation experiment -> its object
+    for (const auto& e : sweep.isolation) object_of[e.name] = e.scene.pool.front();
     std::map<std::string, std::pair<int, int>> oracle;  // object -> poses picked, poses (one try each)
-    for (const auto& in : inputs)
-      for (const auto& r : in.runs)
-        if (r.planner == "oracle") {
-          oracle[in.object].first += trial::any_success(r);
-          ++oracle[in.object].second;
-        }
+    for (const auto& r : runs) {
+      const auto it = object_of.find(r.experiment);
+      if (it == object_of.end() || r.planner != "oracle") continue;
+      oracle[it->second].first += trial::any_success(r);
+      ++oracle[it->second].second;
+    }
     int met = 0;
-    for (const auto& [name, sa] : oracle) met += sa.first >= kOracleTarget * sa.second;
+    for (const auto& [name, sa] : oracle) met += sa.first >= bench::kOracleTarget * sa.second;
     std::printf("objects alone: the oracle picks %d of %zu objects in at least %.0f%% of its attempts (%s/objects.md)\n",
-                met, oracle.size(), 100 * kOracleTarget, o.out.c_str());
+                met, oracle.size(), 100 * bench::kOracleTarget, dir.c_str());
   }
-  if (experiments.empty())
-    std::printf("wrote %s/objects.md, objects_attempts.csv and experiments.json\n", o.out.c_str());
+  if (sweep.experiments.empty())
+    std::printf("wrote %s/objects.md, objects_attempts.csv and experiments.json\n", dir.c_str());
   else
-    std::printf("wrote %s/tables.md, gap.md, attempts.csv, attempts.jsonl, runs.csv, experiments.json%s and pictures/\n",
-                o.out.c_str(), isolation.empty() ? "" : ", objects.md, objects_attempts.csv");
+    std::printf("wrote %s/tables.md, gap.md, sweep.md, attempts.csv, attempts.jsonl, runs.csv, experiments.json%s and pictures/\n",
+                dir.c_str(), sweep.isolation.empty() ? "" : ", objects.md, objects_attempts.csv");
+  return errors;
+}
+
+// Writes the report of DIR's runs into `out` (pictures copied from each
+// folder when `out` is another one); the exit code.
+int report(const std::vector<std::string>& dirs, const std::string& out, const std::string& who,
+           std::vector<trial::RunRecord>* runs_out = nullptr) {
+  const bench::Sweep sweep = bench::open_sweep(dirs.front());
+  const bench::Collected c = bench::collect_runs(sweep, dirs);
+  io::OutputSet files = bench::report_files(sweep, c.runs);
+  std::set<std::string> copied;
+  for (const auto& dir : dirs) {
+    if (fs::exists(out) && fs::equivalent(dir, out)) continue;
+    const fs::path pictures = fs::path(dir) / "pictures";
+    if (!fs::is_directory(pictures)) continue;
+    std::vector<fs::path> names;
+    for (const auto& entry : fs::directory_iterator(pictures))
+      if (entry.path().extension() == ".png") names.push_back(entry.path());
+    std::sort(names.begin(), names.end());
+    for (const auto& p : names) {
+      if (!copied.insert(p.filename().string()).second) continue;
+      std::ifstream in(p, std::ios::binary);
+      files.add("pictures/" + p.filename().string(),
+                std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+    }
+  }
+  files.commit(out);
+  if (runs_out) *runs_out = c.runs;
+  const int errors = print_summary(sweep, c.runs, who, out);
+  if (!c.missing.empty()) {
+    std::cerr << who << ": error: " << c.missing.size() << " of " << c.missing.size() + c.runs.size()
+              << " runs are not finished (first: " << c.missing.front()
+              << "); the tables cover the finished runs. Resume with binpick sweep --resume DIR\n";
+    return kExitBadInput;
+  }
   if (errors > 0) {
     std::cerr << who << ": error: " << errors << " run(s) failed in the simulation (see runs.csv)\n";
     return kExitBadInput;
@@ -302,9 +313,128 @@ int run_and_write(std::vector<bench::Experiment> experiments, const TrialOptions
   return kExitOk;
 }
 
-objects::Catalog load_catalog(const std::string& path) {
-  if (path.empty()) return objects::read_catalog(objects::builtin_catalog_path(sim::data_dir()));
-  return objects::read_catalog(objects::catalog_file(path));
+// Runs `command` and returns its stdout; throws naming the program when it fails.
+std::string capture(const std::string& program, const std::string& command) {
+  std::FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) throw io::InputError(program, "cannot run");
+  std::string out;
+  char buffer[256];
+  while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  const int status = ::pclose(pipe);
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  if (status != 0) throw io::InputError(program, "failed: " + (out.empty() ? command : out));
+  return out;
+}
+
+// --slurm: the job array and its dependent report job, written (and with
+// --submit submitted).
+int write_slurm(const std::string& dir, const TrialOptions& o, const std::string& who) {
+  bench::SlurmJob job;
+  job.binpick = fs::canonical("/proc/self/exe").string();
+  job.dir = fs::absolute(dir).lexically_normal().string();
+  job.tasks = o.tasks;
+  job.cpus_per_task = o.cpus_per_task;
+  job.partition = o.partition;
+  job.time_limit = o.time_limit;
+  io::OutputSet out;
+  out.add("slurm/array.sbatch", bench::slurm_array_script(job));
+  out.add("slurm/report.sbatch", bench::slurm_report_script(job));
+  out.commit(dir);
+  fs::permissions(fs::path(dir) / "slurm" / "array.sbatch", fs::perms::owner_exec, fs::perm_options::add);
+  fs::permissions(fs::path(dir) / "slurm" / "report.sbatch", fs::perms::owner_exec, fs::perm_options::add);
+  const std::string array = (fs::path(job.dir) / "slurm" / "array.sbatch").string();
+  const std::string report_job = (fs::path(job.dir) / "slurm" / "report.sbatch").string();
+  if (!o.submit) {
+    std::printf("wrote %s and %s; submit with:\n  id=$(sbatch --parsable %s) && sbatch --dependency=afterok:${id%%%%;*} %s\n",
+                array.c_str(), report_job.c_str(), bench::shell_quote(array).c_str(), bench::shell_quote(report_job).c_str());
+    return kExitOk;
+  }
+  std::string id = capture("sbatch", "sbatch --parsable " + bench::shell_quote(array));
+  id = id.substr(0, id.find(';'));
+  std::string rid = capture("sbatch", "sbatch --parsable --dependency=afterok:" + id + " " + bench::shell_quote(report_job));
+  rid = rid.substr(0, rid.find(';'));
+  spdlog::info("{}: submitted the job array {} ({} tasks) and the report job {}", who, id, o.tasks, rid);
+  std::printf("job array %s (%d tasks), report job %s (after the array): %s/tables.md when both are done\n", id.c_str(),
+              o.tasks, rid.c_str(), job.dir.c_str());
+  return kExitOk;
+}
+
+// Runs a sweep's runs in `dir` (its shard, those not finished) and, when
+// the sweep is whole, writes its report there. `fresh`: start the folder
+// (else it holds the sweep already: --resume).
+int execute(const bench::Sweep& sweep, const std::string& dir, bool fresh, const TrialOptions& o,
+            const std::string& who, std::vector<trial::RunRecord>* records = nullptr) {
+  const objects::Catalog catalog = sweep_catalog(sweep);
+  // Bad input is found before anything runs or is written.
+  for (const auto& e : sweep.experiments)
+    for (const auto& name : e.scene.pool)
+      if (!catalog.find(name))
+        throw io::InputError(e.source.empty() ? e.name : e.source,
+                             "pool: no object '" + name + "' in the catalogue " + catalog.folder);
+  const bench::Shard shard = bench::parse_shard(o.shard);
+  if (fresh) bench::start_sweep(dir, sweep);
+  if (o.slurm) return write_slurm(dir, o, who);
+
+  const std::vector<bench::RunJob> all = sweep.jobs();
+  const std::map<std::string, trial::RunRecord> done = bench::finished_runs(dir);
+  std::vector<bench::RunJob> jobs;
+  std::size_t owned = 0;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (!shard.owns(i)) continue;
+    ++owned;
+    if (!done.count(bench::run_id(all[i]))) jobs.push_back(all[i]);
+  }
+  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  spdlog::info("{}: {} experiment(s), {} run(s){}, {} finished, {} to run on {} thread(s), results to {}", who,
+               sweep.experiments.size(), all.size(),
+               shard.whole() ? std::string() : fmt::format(", {} in shard {}/{}", owned, shard.index, shard.count),
+               owned - jobs.size(), jobs.size(), threads, dir);
+  trial::Progress progress(bench::expected_attempts(jobs), who, stderr, -1, spdlog::get_level() > spdlog::level::info);
+
+  std::mutex mutex;
+  std::unique_ptr<VideoRecorder> video;
+  std::set<std::string> isolation;
+  for (const auto& e : sweep.isolation) isolation.insert(e.name);
+  const auto picture = [&](const std::string& name, const cv::Mat& image) {
+    io::OutputSet one;
+    one.add(name, io::encode_png(image));
+    one.commit(dir);
+  };
+  bench::RunnerOptions ro;
+  ro.threads = o.video.empty() ? threads : 1;  // the recorder follows the first run's cell
+  ro.progress = &progress;
+  ro.on_cell = [&](const bench::RunJob& job, sim::TrialCell& cell) {
+    if (job.repeat != 0 || job.planner != job.experiment->planners.front()) return;
+    if (isolation.count(job.experiment->name)) return;  // no pictures of each object
+    cv::Mat3b scene = cell.render_rgb("overview");
+    cv::Mat3b top = cell.render_rgb("kinect");
+    cv::Mat3b both;
+    cv::hconcat(scene, top, both);
+    cv::putText(both, job.experiment->name + ": the scene before the first attempt", {12, 28},
+                cv::FONT_HERSHEY_SIMPLEX, 0.7, {255, 255, 255}, 2, cv::LINE_AA);
+    picture("pictures/" + job.experiment->name + "__scene.png", both);
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!o.video.empty() && !video) video = std::make_unique<VideoRecorder>(o.video, cell);
+  };
+  ro.on_first_plan = [&](const bench::RunJob& job, const trial::DepthFrame& frame, const PlanResult& result) {
+    if (job.planner.oracle || job.planner.true_segmentation) return;  // no stages 1-4 to draw
+    if (isolation.count(job.experiment->name)) return;
+    const PlanConfig config = job.planner.configure(job.experiment->plan);
+    picture(picture_name(job), draw_stages(config, PlanInput{frame.depth, frame.camera, frame.roi}, result).overview);
+  };
+  ro.on_record = [&](const bench::RunJob&, const trial::RunRecord& run) { bench::write_run(dir, run); };
+  bench::run_jobs(jobs, catalog, ro);
+  progress.finish();
+  if (video) {
+    video->finish();
+    spdlog::info("wrote {} ({} frames)", o.video, video->frames());
+  }
+  if (!shard.whole()) {
+    std::printf("shard %d/%d: %zu run(s) run, %zu finished before; when every shard is done: binpick report %s\n",
+                shard.index, shard.count, jobs.size(), owned - jobs.size(), dir.c_str());
+    return kExitOk;
+  }
+  return report({dir}, dir, who, records);
 }
 
 int guarded(const std::string& who, const std::function<int()>& body) {
@@ -320,6 +450,52 @@ int guarded(const std::string& who, const std::function<int()>& body) {
   return kExitBadInput;
 }
 
+// The experiments of `--experiment` (names, files or "all"), each expanded
+// over the grid, with the overrides of the command line.
+std::vector<bench::Experiment> sweep_experiments(const TrialOptions& o) {
+  std::vector<bench::GridAxis> axes;
+  for (const auto& g : o.grid) axes.push_back(bench::parse_grid_axis(g));
+  std::vector<std::string> paths;
+  for (const auto& name : o.experiments) {
+    if (name == "all") {
+      for (const auto& n : bench::experiment_names()) paths.push_back(bench::experiment_path(n));
+    } else {
+      paths.push_back(bench::experiment_path(name));
+    }
+  }
+  std::vector<bench::Experiment> out;
+  for (const auto& path : paths) {
+    for (bench::Experiment e : bench::expand_grid(path, axes)) {
+      if (!o.planners.empty()) {
+        e.planners.clear();
+        for (const auto& p : o.planners) e.planners.push_back(*trial::method_from_string(p));
+      }
+      if (o.seed >= 0) e.seed = static_cast<std::uint64_t>(o.seed);
+      if (o.quick) e = bench::quick(e);
+      if (o.repeats > 0) e.repeats = o.repeats;
+      out.push_back(e);
+    }
+  }
+  return out;
+}
+
+// A new batch in `out` (or its shard, or its Slurm job array).
+int run_new(const bench::Sweep& sweep, const TrialOptions& o, const std::string& who,
+            std::vector<trial::RunRecord>* records = nullptr) {
+  return execute(sweep, o.out, true, o, who, records);
+}
+
+// --resume DIR: the plan in DIR/sweep.json, the runs not yet finished.
+int run_resume(const TrialOptions& o, const std::string& who) {
+  const bench::Sweep sweep = bench::open_sweep(o.resume);
+  if (sweep.git_commit != kGitCommit || sweep.version != kVersion)
+    throw io::InputError((fs::path(o.resume) / "sweep.json").string(),
+                         "started by binpick " + sweep.version + " (commit " + sweep.git_commit + "); this is " +
+                             kVersion + " (commit " + kGitCommit +
+                             "): its runs would mix two binaries. Resume it with that binary, or start afresh");
+  return execute(sweep, o.resume, false, o, who);
+}
+
 int run_trial(const TrialOptions& o, const std::string& command) {
   return guarded("binpick trial", [&] {
     bench::Experiment e = bench::read_experiment(bench::experiment_path(o.experiment));
@@ -328,12 +504,21 @@ int run_trial(const TrialOptions& o, const std::string& command) {
     if (o.repeats > 0) e.repeats = o.repeats;
     TrialOptions opts = o;
     if (opts.out.empty()) opts.out = "results/trial_" + e.name;
-    return run_and_write({e}, opts, command, "binpick trial", load_catalog(o.catalog));
+    return run_new(make_sweep({e}, command, o.no_sleep), opts, "binpick trial");
+  });
+}
+
+int run_sweep(const TrialOptions& o, const std::string& command) {
+  return guarded("binpick sweep", [&] {
+    if (!o.resume.empty()) return run_resume(o, "binpick sweep");
+    if (o.experiments.empty()) throw std::invalid_argument("--experiment (or --resume DIR) is required");
+    return run_new(make_sweep(sweep_experiments(o), command, o.no_sleep), o, "binpick sweep");
   });
 }
 
 int run_reproduce(const TrialOptions& o, const std::string& command) {
   return guarded("binpick reproduce", [&] {
+    if (!o.resume.empty()) return run_resume(o, "binpick reproduce");
     std::vector<bench::Experiment> experiments;
     for (const std::string& name : bench::experiment_names()) {
       bench::Experiment e = bench::read_experiment(bench::experiment_path(name));
@@ -348,33 +533,20 @@ int run_reproduce(const TrialOptions& o, const std::string& command) {
     std::vector<std::string> names(pool.begin(), pool.end());
     if (o.quick) names.resize(std::min<std::size_t>(names.size(), 2));
     const auto isolation = isolation_experiments(names, o.quick ? 1 : o.poses, 7);
-    return run_and_write(experiments, o, command, "binpick reproduce", catalog, nullptr, isolation, pool);
+    return run_new(make_sweep(experiments, command, o.no_sleep, isolation, pool), o, "binpick reproduce");
   });
+}
+
+int run_report(const std::vector<std::string>& dirs, const std::string& out) {
+  return guarded("binpick report", [&] { return report(dirs, out.empty() ? dirs.front() : out, "binpick report"); });
 }
 
 // objects try: the object alone (separated, on the table and in the bin)
 // and in clutter with others from the built-in set.
 int run_try(const TrialOptions& o, const std::string& command) {
   return guarded("binpick objects try", [&] {
-    objects::Catalog catalog = load_catalog(o.catalog);
-    const objects::CatalogEntry* entry = catalog.find(o.object);
-    if (!entry) throw io::InputError(catalog.folder, "no object '" + o.object + "'");
-    // The object and, for clutter, the built-in set in one catalogue.
-    if (!o.catalog.empty()) {
-      const objects::Catalog builtin = load_catalog("");
-      const objects::CatalogEntry copy = *entry;
-      objects::Catalog merged = builtin;
-      merged.objects.erase(std::remove_if(merged.objects.begin(), merged.objects.end(),
-                                          [&](const objects::CatalogEntry& x) { return x.name == copy.name; }),
-                           merged.objects.end());
-      // Built-in files are relative to the built-in folder; the object's to its own.
-      objects::CatalogEntry moved = copy;
-      const fs::path rel = fs::relative(fs::path(catalog.folder), fs::path(builtin.folder));
-      moved.visual_file = (rel / copy.visual_file).lexically_normal().string();
-      for (auto& f : moved.collision_files) f = (rel / f).lexically_normal().string();
-      merged.objects.push_back(moved);
-      catalog = merged;
-    }
+    const objects::Catalog catalog = load_catalog(o.catalog);
+    if (!catalog.find(o.object)) throw io::InputError(catalog.folder, "no object '" + o.object + "'");
     std::vector<bench::Experiment> experiments;
     for (const std::string env : {"table", "bin"}) {
       bench::Experiment e;
@@ -400,7 +572,7 @@ int run_try(const TrialOptions& o, const std::string& command) {
     c.scene.objects = std::max(2, o.attempts_objects);
     c.scene.pool = {o.object};
     // The others: the built-in objects that fit the gripper.
-    for (const auto& e : catalog.objects) {
+    for (const auto& e : load_catalog("").objects) {
       Eigen::Vector3d d = e.dimensions_m;
       std::sort(d.data(), d.data() + 3);
       if (e.name != o.object && e.category != "user" && d[1] <= 0.08 && d[0] >= 0.025) c.scene.pool.push_back(e.name);
@@ -413,8 +585,11 @@ int run_try(const TrialOptions& o, const std::string& command) {
     experiments.push_back(c);
     TrialOptions opts = o;
     if (opts.out.empty()) opts.out = "results/try_" + o.object;
+    bench::Sweep sweep = make_sweep(experiments, command, o.no_sleep);
+    sweep.catalog = o.catalog;
+    sweep.try_object = o.object;
     std::vector<trial::RunRecord> runs;
-    const int code = run_and_write(experiments, opts, command, "binpick objects try", catalog, &runs);
+    const int code = run_new(sweep, opts, "binpick objects try", &runs);
     // The object's own record: the attempts aimed at it, how they ended.
     const std::string prefix = o.object + "_";
     for (const std::string planner : {"gdi", "oracle"})
@@ -465,9 +640,11 @@ int run_isolation(const TrialOptions& o, const std::vector<std::string>& request
     const std::set<std::string> pool = o.catalog.empty() ? pool_of(experiments, catalog) : std::set<std::string>{};
     TrialOptions opts = o;
     if (opts.out.empty()) opts.out = "results/isolation";
-    return run_and_write({}, opts, command, "binpick objects isolation", catalog, nullptr,
-                         isolation_experiments(names, o.poses, o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : 7),
-                         pool);
+    bench::Sweep sweep = make_sweep(
+        {}, command, o.no_sleep,
+        isolation_experiments(names, o.poses, o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : 7), pool);
+    sweep.catalog = o.catalog;
+    return run_new(sweep, opts, "binpick objects isolation");
   });
 }
 
@@ -483,6 +660,41 @@ void common_options(CLI::App* sub, TrialOptions& o) {
       ->capture_default_str();
   sub->add_option("--repeats", o.repeats, "Repeats per experiment (0: the experiment's)")->check(CLI::Range(0, 1000));
   add_no_sleep(sub, o);
+}
+
+// --resume, --shard and --slurm (sweep, reproduce). `plan`: the options
+// that define the plan, which --resume takes from the folder instead.
+void batch_options(CLI::App* sub, TrialOptions& o, CLI::Option* out, const std::vector<CLI::Option*>& plan) {
+  CLI::Option* resume = sub->add_option(
+      "--resume", o.resume,
+      "Go on with the sweep in DIR (made by binpick sweep, reproduce or trial, killed or not): its plan from "
+      "DIR/sweep.json, only the runs not yet finished (an interrupted run again from its start), then the report");
+  resume->excludes(out);
+  for (CLI::Option* p : plan) resume->excludes(p);
+  sub->add_option("--shard", o.shard,
+                  "Run only shard I of N: the runs whose index is I modulo N (no report; binpick report DIR... "
+                  "merges the shards)")
+      ->check([](const std::string& v) {
+        try {
+          bench::parse_shard(v);
+          return std::string();
+        } catch (const std::invalid_argument& e) {
+          return std::string(e.what());
+        }
+      })
+      ->capture_default_str();
+  CLI::Option* slurm = sub->add_flag(
+      "--slurm", o.slurm,
+      "Run on a Slurm cluster: write DIR/slurm/array.sbatch (a job array, one task a shard, each "
+      "`binpick sweep --resume DIR --shard I/N`) and DIR/slurm/report.sbatch (binpick report DIR), and run nothing here");
+  sub->add_option("--tasks", o.tasks, "--slurm: array tasks (shards)")->check(CLI::Range(1, 10000))->capture_default_str();
+  sub->add_option("--cpus-per-task", o.cpus_per_task, "--slurm: simulations at once in each task")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  sub->add_option("--partition", o.partition, "--slurm: the partition (default: the cluster's)");
+  sub->add_option("--time", o.time_limit, "--slurm: each task's time limit, e.g. 02:00:00");
+  sub->add_flag("--submit", o.submit, "--slurm: also submit both with sbatch (the report after the array)")
+      ->needs(slurm);
 }
 
 }  // namespace
@@ -516,9 +728,47 @@ void add_trial_commands(CLI::App& app, const std::string& command, std::function
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   r->out = "results";
-  rp->add_option("--out", r->out, "Output folder")->capture_default_str();
+  CLI::Option* rout = rp->add_option("--out", r->out, "Output folder")->capture_default_str();
   common_options(rp, *r);
+  batch_options(rp, *r, rout, {rp->get_option("--quick"), rp->get_option("--poses"), rp->get_option("--repeats")});
   rp->callback([&run, r, command] { run = [r, command] { return run_reproduce(*r, command); }; });
+
+  auto w = std::make_shared<TrialOptions>();
+  CLI::App* sw = app.add_subcommand(
+      "sweep", "Run a sweep: the cross product of experiments, grid values, planners and repeats, one run the "
+               "unit of work. Each run is written to DIR/runs/ as it ends; --resume goes on after a kill; "
+               "--shard splits the runs; --slurm runs them as a Slurm job array. The report (tables.md, "
+               "sweep.md with one row per grid point and planner, ...) comes when every run is done.");
+  CLI::Option* exp = sw->add_option("--experiment", w->experiments,
+                                    "Experiments: names (scenes/experiments/NAME.yaml), YAML files, or all");
+  CLI::Option* grid =
+      sw->add_option("--grid", w->grid,
+                     "KEY=V1,V2,...: run each experiment once per value (several --grid: their cross product). KEY "
+                     "is a key of the experiment file, dotted for nested ones: plan.gdi.score=max_deviation,"
+                     "free_fraction  k.max=8,12  attempt.grip_force_n=40,60. Every point runs the same scenes");
+  CLI::Option* planners =
+      sw->add_option("--planner", w->planners, "Only these planners (default: each experiment's): " + trial::method_names())
+          ->check([](const std::string& v) {
+            return trial::method_from_string(v) ? std::string() : "unknown planner '" + v + "'";
+          });
+  CLI::Option* seed = sw->add_option("--seed", w->seed, "Scene seed of every experiment (default: each one's)")
+                          ->check(CLI::NonNegativeNumber);
+  CLI::Option* quick = sw->add_flag("--quick", w->quick, "One repeat of at most 3 objects per experiment");
+  w->out = "results/sweep";
+  CLI::Option* wout = sw->add_option("--out", w->out, "Output folder")->capture_default_str();
+  common_options(sw, *w);
+  batch_options(sw, *w, wout, {exp, grid, planners, seed, quick, sw->get_option("--repeats")});
+  sw->callback([&run, w, command] { run = [w, command] { return run_sweep(*w, command); }; });
+
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  auto report_out = std::make_shared<std::string>();
+  CLI::App* rep = app.add_subcommand(
+      "report", "Write the report (tables.md, gap.md, sweep.md, attempt logs, runs.csv, objects.md) of the finished "
+                "runs in one sweep's folders (its shards, merged): the same bytes as the batch run in one piece. "
+                "Exit 2 when runs are missing (the tables then cover the finished ones).");
+  rep->add_option("dirs", *dirs, "The sweep's folders (DIR/sweep.json; all of one plan)")->required()->check(CLI::ExistingDirectory);
+  rep->add_option("--out", *report_out, "Where to write it (default: the first folder)");
+  rep->callback([&run, dirs, report_out] { run = [dirs, report_out] { return run_report(*dirs, *report_out); }; });
 }
 
 void add_objects_try_command(CLI::App& objects_app, const std::string& command, std::function<int()>& run) {

@@ -1,5 +1,7 @@
 #include "binpick/io/results_io.hpp"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -138,8 +140,11 @@ class Transaction {
     temps_.push_back(temp_path);
     const bool written =
         bytes.empty() || std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
+    // On disk before the rename makes it visible: a crash leaves the old
+    // file or the new one, never a part.
+    const bool synced = written && std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
     const int write_errno = errno;
-    const bool closed = std::fclose(file) == 0;
+    const bool closed = std::fclose(file) == 0 && synced;
     if (!written || !closed) {
       fail(final_path, "cannot write " + temp_path.filename().string() + ": " +
                            std::strerror(written ? errno : write_errno));

@@ -814,6 +814,36 @@ std::string isolation_markdown(const ReportProvenance& provenance, const std::ve
   return s;
 }
 
+std::string experiments_markdown(const ReportProvenance& provenance,
+                                 const std::vector<ExperimentSummaryInput>& experiments) {
+  std::string s = markdown_heading("# binpick: every experiment and planner", provenance);
+  s += "One row per experiment and planner (a grid point is an experiment of its own; its points run the "
+       "same scenes, so rows of one experiment compare pairwise). Mean ± 95% CI over the runs; runs that "
+       "ended in a simulation error are left out and counted.\n\n";
+  MdTable t({"Experiment", "Environment", "Planner", "Runs", "NoT", "OP", "MT", "alpha (%)", "beta (%)", "GSR (%)"},
+            {false, false, false, false, true, true, true, true, true, true});
+  for (const auto& e : experiments) {
+    const std::string env = e.label.empty() ? e.name : e.label;
+    std::vector<std::string> seen;
+    std::map<std::string, PlannerRuns> by_planner;
+    for (const auto& run : e.runs) {
+      add_unique(seen, run.planner);
+      by_planner[run.planner].add(run);
+    }
+    if (seen.empty()) t.add({e.name, env, kDash, "no runs", kDash, kDash, kDash, kDash, kDash, kDash});
+    for (const auto& planner : seen) {
+      const PlannerRuns& r = by_planner[planner];
+      t.add({e.name, env, planner, r.count_text(), ci_text(r.ci([](const RunMetrics& m) { return m.not_; }), 1),
+             ci_text(r.ci([](const RunMetrics& m) { return m.op; }), 1),
+             ci_text(r.ci([](const RunMetrics& m) { return m.mt; }), 1), ci_text(alpha_of(r), 2, 100.0),
+             ci_text(beta_of(r), 2, 100.0), ci_text(r.ci([](const RunMetrics& m) { return m.gsr; }), 2, 100.0)});
+    }
+  }
+  s += t.str();
+  s += method_legend(experiments);
+  return s;
+}
+
 std::string tables_markdown(const ReportProvenance& provenance, const std::vector<ExperimentSummaryInput>& experiments) {
   std::string s = markdown_heading("# binpick results: the tables of Pharswan et al.", provenance);
   s += "<!-- configuration: " + html_comment_safe(compact(provenance.configuration)) + " -->\n\n";

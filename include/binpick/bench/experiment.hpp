@@ -24,6 +24,8 @@
 //   limits: {max_attempts: 0, max_consecutive_failures: 5}
 //   attempt: {grip_force_n: 60, ...}     # AttemptConfig fields
 //   plan: {...}                          # a planner configuration, as `binpick plan --config`
+//   drop_spread: 1.0                     # clutter: drop points within this fraction of the room, (0, 1]
+//   keep_first: false                    # always draw pool.names[0]
 #pragma once
 
 #include <cstdint>
@@ -31,6 +33,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -61,6 +64,9 @@ struct Experiment {
   trial::RunLimits limits;
   sim::SleepConfig sleep;  ///< objects at rest leave the physics until touched
   std::string source;  ///< the file it came from
+  /// The grid point it is, when a sweep's grid made it: (key, value) pairs
+  /// as given to --grid, already applied to the fields above.
+  std::vector<std::pair<std::string, std::string>> grid;
   void validate() const;
   nlohmann::json to_json() const;
 };
@@ -68,6 +74,30 @@ struct Experiment {
 /// Reads an experiment file. Throws io::InputError naming the file and the
 /// key for malformed YAML, unknown keys, wrong types and bad values.
 Experiment read_experiment(const std::string& path);
+/// An experiment from its to_json() (a sweep's copy, DIR/sweep.json): the
+/// same experiment, field for field. Throws io::InputError naming `where`.
+Experiment experiment_from_json(const nlohmann::json& j, const std::string& where);
+
+/// One axis of a sweep's grid: a key of the experiment file, dotted for
+/// nested keys (`plan.gdi.score`, `k.max`), and the values it takes (YAML
+/// scalars or flow lists: `planners=[gdi],[oracle]`).
+struct GridAxis {
+  std::string key;
+  std::vector<std::string> values;
+};
+/// "KEY=V1,V2,...": commas inside brackets belong to the value. Throws
+/// std::invalid_argument naming the text.
+GridAxis parse_grid_axis(const std::string& text);
+/// The experiment file once for each point of the axes' cross product (the
+/// file itself when `axes` is empty), each value set in the file's YAML and
+/// read as the file would be. A point is named NAME__KEY_VALUE__... (the
+/// key's dots and the value's other characters as '_'), its title and label
+/// end in the point, its table is "extra" (the paper's tables keep their own
+/// rows), and it keeps the file's seed: every point runs the same scenes, so
+/// that points compare pairwise. Throws io::InputError naming the file and
+/// the key.
+std::vector<Experiment> expand_grid(const std::string& path, const std::vector<GridAxis>& axes);
+
 /// The built-in experiments: <data dir>/scenes/experiments/*.yaml, by name.
 std::vector<std::string> experiment_names();
 /// The file of a built-in experiment, or `name_or_path` when it is a path.
@@ -101,6 +131,9 @@ struct RunnerOptions {
   /// Called from the job's thread once the scene is made, before the first
   /// attempt (e.g. to attach a video recorder).
   std::function<void(const RunJob&, sim::TrialCell&)> on_cell;
+  /// Called from the job's thread with each run's record as it ends (e.g.
+  /// to write it to disk); an exception thrown here ends run_jobs.
+  std::function<void(const RunJob&, const trial::RunRecord&)> on_record;
 };
 
 /// Runs every job; the records come back in job order whatever the thread

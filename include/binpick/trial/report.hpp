@@ -60,6 +60,12 @@ std::string runs_csv(const ReportProvenance& provenance, const std::vector<RunRe
 /// the paper's row, plus the failure reasons per planner.
 std::string tables_markdown(const ReportProvenance& provenance, const std::vector<ExperimentSummaryInput>& experiments);
 
+/// sweep.md: one row per experiment and planner, in the order given (grid
+/// points and experiments outside the paper's tables included): runs, NoT,
+/// OP, MT, alpha, beta and GSR, mean and 95% CI.
+std::string experiments_markdown(const ReportProvenance& provenance,
+                                 const std::vector<ExperimentSummaryInput>& experiments);
+
 /// gap.md: for clutter (Table I) and separated (Table II), the paper's
 /// average to binpick's GDI in measured steps on the same scenes and seeds:
 /// the oracle (the cell's ceiling), GDI on noise-free depth, GDI on the

@@ -1,0 +1,107 @@
+// Sweeps: a list of runs (experiment x planner x repeat, grid points being
+// experiments of their own), each the unit of work, each written to the
+// sweep's folder as it ends; any set of finished runs, from one folder or
+// the shards' folders, makes the same tables as a batch run in one piece.
+//
+//   DIR/sweep.json        the plan: every experiment as run, the command, the binary
+//   DIR/runs/ID.json      one finished run (written to a temporary name, fsynced, renamed)
+//   DIR/pictures/         the scene and the stages of each experiment's first run
+//   DIR/tables.md ...     the report, once every run is there (binpick report)
+//
+// Run IDs: EXPERIMENT__PLANNER__rNNNN (the 0-based repeat).
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "binpick/bench/experiment.hpp"
+#include "binpick/io/results_io.hpp"
+#include "binpick/trial/record.hpp"
+
+namespace binpick::bench {
+
+struct Sweep {
+  std::string version;     ///< the binary that planned it
+  std::string git_commit;
+  std::string command;     ///< the command that planned it: the provenance of every table
+  std::string catalog;     ///< the catalogue file or folder; empty: the built-in one
+  std::string try_object;  ///< `objects try`: the object merged into the built-in catalogue
+  std::vector<Experiment> experiments;  ///< tables.md, gap.md, sweep.md, the attempt logs, runs.csv
+  std::vector<Experiment> isolation;    ///< objects.md and objects_attempts.csv
+  std::vector<std::string> pool;        ///< the isolation objects the experiments draw
+  /// Every run: the experiments', then the isolation's, in order.
+  std::vector<RunJob> jobs() const;
+  nlohmann::json to_json() const;
+};
+/// Throws io::InputError naming `where`.
+Sweep sweep_from_json(const nlohmann::json& j, const std::string& where);
+
+std::string run_id(const std::string& experiment, const std::string& planner, int repeat);
+std::string run_id(const RunJob& job);
+
+/// `--shard I/N`: the runs whose index in the sweep is I modulo N.
+struct Shard {
+  int index = 0;
+  int count = 1;
+  bool whole() const { return count == 1; }
+  bool owns(std::size_t job) const { return static_cast<int>(job % static_cast<std::size_t>(count)) == index; }
+};
+/// "I/N" with 0 <= I < N <= 10000. Throws std::invalid_argument.
+Shard parse_shard(const std::string& text);
+
+/// Writes DIR/sweep.json and makes DIR/runs and DIR/pictures, dropping the
+/// runs of an earlier sweep in DIR (its other files stay until replaced).
+/// Throws io::InputError naming the path.
+void start_sweep(const std::string& dir, const Sweep& sweep);
+/// DIR/sweep.json. Throws io::InputError naming it.
+Sweep open_sweep(const std::string& dir);
+/// The finished runs in DIR/runs by ID; temporary files a kill left behind
+/// are removed. Throws io::InputError naming a file that is not a record.
+std::map<std::string, trial::RunRecord> finished_runs(const std::string& dir);
+/// DIR/runs/ID.json, all or nothing.
+void write_run(const std::string& dir, const trial::RunRecord& run);
+
+/// The runs of `sweep` found in `dirs`, in the sweep's order, and the IDs of
+/// those missing. Throws io::InputError where a folder holds another sweep,
+/// or two folders hold different records of one run.
+struct Collected {
+  std::vector<trial::RunRecord> runs;
+  std::vector<std::string> missing;
+};
+Collected collect_runs(const Sweep& sweep, const std::vector<std::string>& dirs);
+
+/// The report of a sweep's finished runs (in the sweep's order): tables.md,
+/// gap.md, attempts.csv, attempts.jsonl, runs.csv and experiments.json for
+/// its experiments, sweep.md for every experiment and planner (grid points
+/// included), objects.md and objects_attempts.csv for its isolation runs.
+/// A function of the records and the plan alone: the same bytes however the
+/// runs were split, interrupted and resumed.
+io::OutputSet report_files(const Sweep& sweep, const std::vector<trial::RunRecord>& runs);
+
+/// A sweep on a Slurm cluster: one array task a shard, each running
+/// `binpick sweep --resume DIR --shard I/N` (its unfinished runs only, so a
+/// requeued or resubmitted task goes on where it stopped), and a job that
+/// runs `binpick report DIR` after them.
+struct SlurmJob {
+  std::string binpick;    ///< the executable, absolute
+  std::string dir;        ///< the sweep's folder, absolute, on a file system every node sees
+  int tasks = 4;          ///< array tasks (shards), [1, 10000]
+  int cpus_per_task = 1;  ///< simulations at once in each task
+  std::string partition;  ///< empty: the cluster's default
+  std::string time_limit; ///< e.g. "02:00:00"; empty: the partition's
+};
+/// `s` in single quotes for a POSIX shell.
+std::string shell_quote(const std::string& s);
+/// DIR/slurm/array.sbatch: the job array.
+std::string slurm_array_script(const SlurmJob& job);
+/// DIR/slurm/report.sbatch: the report, to submit with --dependency=afterok:ARRAY.
+std::string slurm_report_script(const SlurmJob& job);
+
+/// The oracle's share of picks an object alone should reach (issue 10).
+inline constexpr double kOracleTarget = 0.97;
+
+}  // namespace binpick::bench

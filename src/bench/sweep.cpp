@@ -1,0 +1,312 @@
+#include "binpick/bench/sweep.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "binpick/io/error.hpp"
+#include "binpick/sim/trial_cell.hpp"
+#include "binpick/trial/record_json.hpp"
+#include "binpick/trial/report.hpp"
+
+namespace binpick::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr int kFormat = 1;  // DIR/sweep.json's layout
+constexpr const char* kTempSuffix = ".tmp-binpick";  // io::OutputSet's temporary names
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw io::InputError(path.string(), "cannot read");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+json parse_json(const fs::path& path) {
+  try {
+    return json::parse(slurp(path));
+  } catch (const json::parse_error& e) {
+    throw io::InputError(path.string(), std::string("not JSON: ") + e.what());
+  }
+}
+
+std::string get_string(const json& j, const std::string& key, const std::string& where) {
+  if (!j.contains(key) || !j[key].is_string()) throw io::InputError(where, "'" + key + "': expected a string");
+  return j[key].get<std::string>();
+}
+
+std::vector<Experiment> experiments_from(const json& j, const std::string& key, const std::string& where) {
+  if (!j.contains(key) || !j[key].is_array()) throw io::InputError(where, "'" + key + "': expected a list");
+  std::vector<Experiment> out;
+  for (std::size_t i = 0; i < j[key].size(); ++i)
+    out.push_back(experiment_from_json(j[key][i], where + " (" + key + "[" + std::to_string(i) + "])"));
+  return out;
+}
+
+fs::path runs_dir(const std::string& dir) { return fs::path(dir) / "runs"; }
+
+void make_directory(const fs::path& path) {
+  std::error_code ec;
+  fs::create_directories(path, ec);
+  if (ec || !fs::is_directory(path)) throw io::InputError(path.string(), "cannot create directory: " + ec.message());
+}
+
+}  // namespace
+
+std::vector<RunJob> Sweep::jobs() const {
+  std::vector<Experiment> all = experiments;
+  all.insert(all.end(), isolation.begin(), isolation.end());
+  return make_jobs(all);
+}
+
+json Sweep::to_json() const {
+  json e = json::array(), i = json::array();
+  for (const auto& x : experiments) e.push_back(x.to_json());
+  for (const auto& x : isolation) i.push_back(x.to_json());
+  return {{"binpick_sweep", kFormat}, {"version", version},  {"git_commit", git_commit}, {"command", command},
+          {"catalog", catalog},       {"try_object", try_object}, {"runs", jobs().size()}, {"experiments", e},
+          {"isolation", i},           {"pool", pool}};
+}
+
+Sweep sweep_from_json(const json& j, const std::string& where) {
+  if (!j.is_object() || !j.contains("binpick_sweep"))
+    throw io::InputError(where, "not a binpick sweep (no 'binpick_sweep' key)");
+  if (j["binpick_sweep"] != kFormat)
+    throw io::InputError(where, "sweep format " + j["binpick_sweep"].dump() + "; this binpick reads format " +
+                                    std::to_string(kFormat));
+  Sweep s;
+  s.version = get_string(j, "version", where);
+  s.git_commit = get_string(j, "git_commit", where);
+  s.command = get_string(j, "command", where);
+  s.catalog = get_string(j, "catalog", where);
+  s.try_object = get_string(j, "try_object", where);
+  s.experiments = experiments_from(j, "experiments", where);
+  s.isolation = experiments_from(j, "isolation", where);
+  if (!j.contains("pool") || !j["pool"].is_array()) throw io::InputError(where, "'pool': expected a list");
+  for (const auto& p : j["pool"]) {
+    if (!p.is_string()) throw io::InputError(where, "'pool': expected a list of names");
+    s.pool.push_back(p.get<std::string>());
+  }
+  return s;
+}
+
+std::string run_id(const std::string& experiment, const std::string& planner, int repeat) {
+  char r[16];
+  std::snprintf(r, sizeof r, "r%04d", repeat);
+  return experiment + "__" + planner + "__" + r;
+}
+
+std::string run_id(const RunJob& job) { return run_id(job.experiment->name, job.planner.name, job.repeat); }
+
+Shard parse_shard(const std::string& text) {
+  Shard s;
+  char slash = 0, rest = 0;
+  std::istringstream in(text);
+  if (!(in >> s.index >> slash >> s.count) || slash != '/' || (in >> rest) || s.count < 1 || s.count > 10000 ||
+      s.index < 0 || s.index >= s.count)
+    throw std::invalid_argument("--shard '" + text + "': expected I/N with 0 <= I < N <= 10000");
+  return s;
+}
+
+void start_sweep(const std::string& dir, const Sweep& sweep) {
+  if (dir.empty()) throw io::InputError("(output directory)", "path is empty");
+  if (fs::exists(dir) && !fs::is_directory(dir)) throw io::InputError(dir, "exists and is not a directory");
+  // The plan must read back as itself, or a resumed sweep would run another.
+  const json plan = sweep.to_json();
+  if (sweep_from_json(plan, dir).to_json() != plan)
+    throw std::logic_error("a sweep's plan does not read back as itself: a field is missing from to_json()");
+  std::error_code ec;
+  if (fs::is_directory(runs_dir(dir))) {
+    for (const auto& entry : fs::directory_iterator(runs_dir(dir))) fs::remove(entry.path(), ec);
+  }
+  io::OutputSet out;
+  out.add("sweep.json", plan.dump(1) + "\n");
+  out.commit(dir);
+  make_directory(runs_dir(dir));
+  make_directory(fs::path(dir) / "pictures");
+}
+
+Sweep open_sweep(const std::string& dir) {
+  const fs::path file = fs::path(dir) / "sweep.json";
+  if (!fs::is_regular_file(file))
+    throw io::InputError(file.string(), "no such file: not a sweep's folder (binpick sweep, reproduce and trial "
+                                        "write one)");
+  Sweep s = sweep_from_json(parse_json(file), file.string());
+  make_directory(runs_dir(dir));
+  make_directory(fs::path(dir) / "pictures");
+  return s;
+}
+
+std::map<std::string, trial::RunRecord> finished_runs(const std::string& dir) {
+  std::map<std::string, trial::RunRecord> out;
+  if (!fs::is_directory(runs_dir(dir))) return out;
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(runs_dir(dir))) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for (const fs::path& file : files) {
+    const std::string name = file.filename().string();
+    if (name.size() > std::string(kTempSuffix).size() &&
+        name.compare(name.size() - std::string(kTempSuffix).size(), std::string::npos, kTempSuffix) == 0) {
+      std::error_code ec;
+      fs::remove(file, ec);  // a write that a kill interrupted: that run runs again
+      continue;
+    }
+    if (file.extension() != ".json") continue;
+    trial::RunRecord run;
+    try {
+      run = trial::run_record_from_json(parse_json(file));
+    } catch (const std::invalid_argument& e) {
+      throw io::InputError(file.string(), std::string("not a run record: ") + e.what());
+    }
+    const std::string id = run_id(run.experiment, run.planner, run.repeat);
+    if (id != file.stem().string()) throw io::InputError(file.string(), "holds the run " + id);
+    out.emplace(id, std::move(run));
+  }
+  return out;
+}
+
+void write_run(const std::string& dir, const trial::RunRecord& run) {
+  io::OutputSet out;
+  out.add("runs/" + run_id(run.experiment, run.planner, run.repeat) + ".json",
+          trial::run_record_json(run).dump() + "\n");
+  out.commit(dir);
+}
+
+Collected collect_runs(const Sweep& sweep, const std::vector<std::string>& dirs) {
+  const json plan = sweep.to_json();
+  std::map<std::string, std::pair<trial::RunRecord, std::string>> found;  // id -> record, its folder
+  for (const std::string& dir : dirs) {
+    if (open_sweep(dir).to_json() != plan)
+      throw io::InputError((fs::path(dir) / "sweep.json").string(),
+                           "another sweep than " + (fs::path(dirs.front()) / "sweep.json").string() +
+                               " (shards merge only with the shards of the same plan)");
+    for (auto& [id, run] : finished_runs(dir)) {
+      const auto it = found.find(id);
+      if (it == found.end()) {
+        found.emplace(id, std::make_pair(std::move(run), dir));
+      } else if (trial::attempts_fingerprint({it->second.first}) != trial::attempts_fingerprint({run}) ||
+                 it->second.first.end != run.end) {
+        throw io::InputError((runs_dir(dir) / (id + ".json")).string(),
+                             "differs from " + (runs_dir(it->second.second) / (id + ".json")).string() +
+                                 ": the same run with other results (another binary?)");
+      }
+    }
+  }
+  Collected c;
+  for (const RunJob& job : sweep.jobs()) {
+    const std::string id = run_id(job);
+    const auto it = found.find(id);
+    if (it == found.end()) {
+      c.missing.push_back(id);
+    } else {
+      c.runs.push_back(it->second.first);
+    }
+  }
+  return c;
+}
+
+io::OutputSet report_files(const Sweep& sweep, const std::vector<trial::RunRecord>& runs) {
+  std::set<std::string> isolation_names;
+  for (const auto& e : sweep.isolation) isolation_names.insert(e.name);
+  std::vector<trial::RunRecord> table_runs, alone;
+  for (const auto& r : runs) (isolation_names.count(r.experiment) ? alone : table_runs).push_back(r);
+
+  trial::ReportProvenance prov;
+  prov.version = sweep.version;
+  prov.git_commit = sweep.git_commit;
+  prov.command = sweep.command;
+  json config = json::array();
+  for (const auto& e : sweep.experiments) config.push_back(e.to_json());
+  prov.configuration = {{"experiments", config}};
+
+  io::OutputSet out;
+  if (!sweep.experiments.empty()) {
+    std::vector<trial::ExperimentSummaryInput> summaries;
+    for (const auto& e : sweep.experiments) {
+      trial::ExperimentSummaryInput s;
+      s.name = e.name;
+      s.table = e.table;
+      s.label = e.label;
+      s.arrangement = sim::to_string(e.scene.arrangement);
+      s.paper = e.paper;
+      for (const auto& r : table_runs)
+        if (r.experiment == e.name) s.runs.push_back(r);
+      summaries.push_back(std::move(s));
+    }
+    out.add("attempts.csv", trial::attempts_csv(prov, table_runs));
+    out.add("attempts.jsonl", trial::attempts_jsonl(prov, table_runs));
+    out.add("runs.csv", trial::runs_csv(prov, table_runs));
+    out.add("tables.md", trial::tables_markdown(prov, summaries));
+    out.add("gap.md", trial::gap_markdown(prov, summaries));
+    out.add("sweep.md", trial::experiments_markdown(prov, summaries));
+  }
+  if (!sweep.isolation.empty()) {
+    const std::set<std::string> pool(sweep.pool.begin(), sweep.pool.end());
+    std::vector<trial::IsolationInput> inputs;
+    for (const auto& e : sweep.isolation) {
+      trial::IsolationInput in;
+      in.object = e.scene.pool.front();
+      in.environment = e.scene.environment;
+      in.in_pool = pool.count(in.object) > 0;
+      for (const auto& r : alone)
+        if (r.experiment == e.name) in.runs.push_back(r);
+      inputs.push_back(std::move(in));
+    }
+    out.add("objects.md", trial::isolation_markdown(prov, inputs, kOracleTarget));
+    out.add("objects_attempts.csv", trial::attempts_csv(prov, alone));
+  }
+  const json info = {{"tool", "binpick"},         {"version", sweep.version},
+                     {"git_commit", sweep.git_commit}, {"command", sweep.command},
+                     {"configuration", prov.configuration}};
+  out.add("experiments.json", info.dump(2) + "\n");
+  return out;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (const char c : s) q += (c == '\'' ? std::string("'\\''") : std::string(1, c));
+  return q + "'";
+}
+
+namespace {
+
+std::string sbatch_head(const SlurmJob& job, const std::string& name, const std::string& log) {
+  std::string s = "#!/bin/bash\n";
+  s += "# Written by binpick sweep --slurm. " + std::string(name == "array" ? "One array task a shard of the sweep in "
+                                                                               : "The report of the sweep in ") +
+       job.dir + ".\n";
+  s += "#SBATCH --job-name=binpick-" + std::string(name == "array" ? "sweep" : "report") + "\n";
+  s += "#SBATCH --output=" + job.dir + "/slurm/" + log + "\n";
+  s += "#SBATCH --ntasks=1\n";
+  s += "#SBATCH --cpus-per-task=" + std::to_string(name == "array" ? job.cpus_per_task : 1) + "\n";
+  if (!job.partition.empty()) s += "#SBATCH --partition=" + job.partition + "\n";
+  if (!job.time_limit.empty()) s += "#SBATCH --time=" + job.time_limit + "\n";
+  return s;
+}
+
+}  // namespace
+
+std::string slurm_array_script(const SlurmJob& job) {
+  std::string s = sbatch_head(job, "array", "shard_%a.out");
+  s += "#SBATCH --array=0-" + std::to_string(job.tasks - 1) + "\n";
+  s += "set -euo pipefail\n";
+  s += "exec " + shell_quote(job.binpick) + " sweep --resume " + shell_quote(job.dir) + " --shard \"${SLURM_ARRAY_TASK_ID}/" +
+       std::to_string(job.tasks) + "\" --threads \"${SLURM_CPUS_PER_TASK:-1}\"\n";
+  return s;
+}
+
+std::string slurm_report_script(const SlurmJob& job) {
+  std::string s = sbatch_head(job, "report", "report.out");
+  s += "set -euo pipefail\n";
+  s += "exec " + shell_quote(job.binpick) + " report " + shell_quote(job.dir) + "\n";
+  return s;
+}
+
+}  // namespace binpick::bench

@@ -1,0 +1,183 @@
+#include "binpick/trial/record_json.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace binpick::trial {
+namespace {
+
+using nlohmann::json;
+
+json number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return v;
+}
+
+[[noreturn]] void bad(const std::string& key, const std::string& what) {
+  throw std::invalid_argument(key + ": " + what);
+}
+
+const json& field(const json& j, const std::string& key) {
+  if (!j.is_object()) bad(key, "the record is not a JSON object");
+  const auto it = j.find(key);
+  if (it == j.end()) bad(key, "missing");
+  return *it;
+}
+
+double get_double(const json& j, const std::string& key) {
+  const json& v = field(j, key);
+  if (v.is_number()) return v.get<double>();
+  if (v == "nan") return std::numeric_limits<double>::quiet_NaN();
+  if (v == "inf") return std::numeric_limits<double>::infinity();
+  if (v == "-inf") return -std::numeric_limits<double>::infinity();
+  bad(key, "expected a number, got " + v.dump());
+}
+
+long long get_int(const json& j, const std::string& key) {
+  const json& v = field(j, key);
+  if (!v.is_number_integer()) bad(key, "expected an integer, got " + v.dump());
+  return v.get<long long>();
+}
+
+std::uint64_t get_u64(const json& j, const std::string& key) {
+  const json& v = field(j, key);
+  if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<long long>() >= 0))
+    bad(key, "expected a non-negative integer, got " + v.dump());
+  return v.get<std::uint64_t>();
+}
+
+bool get_bool(const json& j, const std::string& key) {
+  const json& v = field(j, key);
+  if (!v.is_boolean()) bad(key, "expected true or false, got " + v.dump());
+  return v.get<bool>();
+}
+
+std::string get_string(const json& j, const std::string& key) {
+  const json& v = field(j, key);
+  if (!v.is_string()) bad(key, "expected a string, got " + v.dump());
+  return v.get<std::string>();
+}
+
+RunEnd run_end_from_string(const std::string& name) {
+  for (RunEnd e : {RunEnd::kCleared, RunEnd::kAttemptCap, RunEnd::kFailureCap, RunEnd::kNoExecutableGrasp,
+                   RunEnd::kError})
+    if (name == to_string(e)) return e;
+  bad("end", "unknown run end '" + name + "'");
+}
+
+json attempt_json(const AttemptRecord& a) {
+  return {{"attempt", a.attempt},
+          {"seed", a.seed},
+          {"planner", a.planner},
+          {"outcome", to_string(a.outcome)},
+          {"reason", a.reason},
+          {"object", a.object},
+          {"target", a.target},
+          {"rank", a.rank},
+          {"push", a.push},
+          {"score", number(a.score)},
+          {"grasp_position_m",
+           json::array({number(a.grasp_position_m.x()), number(a.grasp_position_m.y()),
+                        number(a.grasp_position_m.z())})},
+          {"grasp_yaw_rad", number(a.grasp_yaw_rad)},
+          {"opening_m", number(a.opening_m)},
+          {"knocked_out", a.knocked_out},
+          {"remaining", a.remaining},
+          {"moved_m", number(a.moved_m)},
+          {"plan_ms", number(a.plan_ms)},
+          {"render_ms", number(a.render_ms)},
+          {"attempt_ms", number(a.attempt_ms)},
+          {"sim_time_s", number(a.sim_time_s)},
+          {"executed", a.executed}};
+}
+
+AttemptRecord attempt_from_json(const json& j) {
+  AttemptRecord a;
+  a.attempt = static_cast<int>(get_int(j, "attempt"));
+  a.seed = get_u64(j, "seed");
+  a.planner = get_string(j, "planner");
+  const std::string outcome = get_string(j, "outcome");
+  const auto o = outcome_from_string(outcome);
+  if (!o) bad("outcome", "unknown outcome '" + outcome + "'");
+  a.outcome = *o;
+  a.reason = get_string(j, "reason");
+  a.object = get_string(j, "object");
+  a.target = get_string(j, "target");
+  a.rank = static_cast<int>(get_int(j, "rank"));
+  a.push = get_bool(j, "push");
+  a.score = get_double(j, "score");
+  const json& p = field(j, "grasp_position_m");
+  if (!p.is_array() || p.size() != 3) bad("grasp_position_m", "expected [x, y, z]");
+  const json xyz = {{"grasp_position_m[0]", p[0]}, {"grasp_position_m[1]", p[1]}, {"grasp_position_m[2]", p[2]}};
+  a.grasp_position_m = {get_double(xyz, "grasp_position_m[0]"), get_double(xyz, "grasp_position_m[1]"),
+                        get_double(xyz, "grasp_position_m[2]")};
+  a.grasp_yaw_rad = get_double(j, "grasp_yaw_rad");
+  a.opening_m = get_double(j, "opening_m");
+  a.knocked_out = static_cast<int>(get_int(j, "knocked_out"));
+  a.remaining = static_cast<int>(get_int(j, "remaining"));
+  a.moved_m = get_double(j, "moved_m");
+  a.plan_ms = get_double(j, "plan_ms");
+  a.render_ms = get_double(j, "render_ms");
+  a.attempt_ms = get_double(j, "attempt_ms");
+  a.sim_time_s = get_double(j, "sim_time_s");
+  a.executed = get_bool(j, "executed");
+  return a;
+}
+
+}  // namespace
+
+json run_record_json(const RunRecord& run) {
+  json attempts = json::array();
+  for (const AttemptRecord& a : run.attempts) attempts.push_back(attempt_json(a));
+  return {{"experiment", run.experiment},
+          {"planner", run.planner},
+          {"repeat", run.repeat},
+          {"scene_seed", run.scene_seed},
+          {"objects", run.objects},
+          {"limits",
+           {{"max_attempts", run.limits.max_attempts},
+            {"max_consecutive_failures", run.limits.max_consecutive_failures},
+            {"count_unexecuted", run.limits.count_unexecuted}}},
+          {"end", to_string(run.end)},
+          {"error", run.error},
+          {"object_names", run.object_names},
+          {"wall_s", number(run.wall_s)},
+          {"attempts", attempts}};
+}
+
+RunRecord run_record_from_json(const json& j) {
+  RunRecord run;
+  run.experiment = get_string(j, "experiment");
+  run.planner = get_string(j, "planner");
+  run.repeat = static_cast<int>(get_int(j, "repeat"));
+  run.scene_seed = get_u64(j, "scene_seed");
+  run.objects = static_cast<int>(get_int(j, "objects"));
+  const json& l = field(j, "limits");
+  run.limits.max_attempts = static_cast<int>(get_int(l, "max_attempts"));
+  run.limits.max_consecutive_failures = static_cast<int>(get_int(l, "max_consecutive_failures"));
+  run.limits.count_unexecuted = get_bool(l, "count_unexecuted");
+  run.end = run_end_from_string(get_string(j, "end"));
+  run.error = get_string(j, "error");
+  const json& names = field(j, "object_names");
+  if (!names.is_array()) bad("object_names", "expected a list of names");
+  for (const json& n : names) {
+    if (!n.is_string()) bad("object_names", "expected a list of names");
+    run.object_names.push_back(n.get<std::string>());
+  }
+  run.wall_s = get_double(j, "wall_s");
+  const json& attempts = field(j, "attempts");
+  if (!attempts.is_array()) bad("attempts", "expected a list of attempts");
+  for (std::size_t i = 0; i < attempts.size(); ++i) {
+    try {
+      run.attempts.push_back(attempt_from_json(attempts[i]));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("attempts[" + std::to_string(i) + "]." + e.what());
+    }
+  }
+  return run;
+}
+
+}  // namespace binpick::trial
