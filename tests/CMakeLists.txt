@@ -32,6 +32,10 @@ binpick_add_test(sim_tests
           sim/sleep_test.cpp sim/oracle_test.cpp
   LIBS binpick::sim binpick::experiments binpick::driver opencv_imgproc)
 
+binpick_add_test(bench_tests
+  SOURCES bench/sweep_test.cpp
+  LIBS binpick::experiments)
+
 add_subdirectory(cli)
 add_subdirectory(robot)
 add_subdirectory(objects)

@@ -17,6 +17,9 @@ packages=(
   libassimp-dev libbullet-extras-dev
   # The real cell: the Kinect V1 through libfreenect (pkg-config finds it).
   libfreenect-dev
+  # Sweeps on Slurm: sbatch and squeue, and the daemons of the single-node
+  # cluster that the test of `binpick sweep --slurm` starts (tools/slurm_local.sh).
+  slurm-client slurmctld slurmd munge
 )
 
 missing=()

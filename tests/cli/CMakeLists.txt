@@ -22,3 +22,17 @@ target_compile_definitions(virtual_cell_tests PRIVATE BINPICK_EXE="$<TARGET_FILE
                            BINPICK_DRIVER_EXE="$<TARGET_FILE:binpick-driver>" BINPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(virtual_cell_tests binpick binpick-driver)
 gtest_discover_tests(virtual_cell_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli TIMEOUT 300)
+
+# binpick sweep and report: kill -9 and resume, shards, bad folders (about 2 minutes).
+add_executable(sweep_cli_tests sweep_test.cpp)
+target_link_libraries(sweep_cli_tests PRIVATE GTest::gtest GTest::gtest_main binpick_warnings)
+target_compile_definitions(sweep_cli_tests PRIVATE BINPICK_EXE="$<TARGET_FILE:binpick>")
+add_dependencies(sweep_cli_tests binpick)
+gtest_discover_tests(sweep_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli TIMEOUT 600)
+
+# binpick sweep --slurm --submit on a private single-node Slurm cluster that
+# the test starts and stops (tools/slurm_local.sh); skipped where Slurm
+# cannot start (not root, packages missing). About 40 s.
+add_test(NAME slurm_sweep
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/slurm_sweep_test.sh $<TARGET_FILE:binpick> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_sweep PROPERTIES LABELS "cli;slurm" SKIP_RETURN_CODE 77 TIMEOUT 900)

@@ -1,0 +1,273 @@
+// Sweeps without the simulator's runs: the records and the plans read back
+// as themselves, grids, shards, the report from records, the Slurm scripts.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "binpick/bench/sweep.hpp"
+#include "binpick/io/error.hpp"
+#include "binpick/sim/cell.hpp"
+#include "binpick/trial/record_json.hpp"
+#include "binpick/trial/report.hpp"
+
+namespace binpick {
+namespace {
+
+namespace fs = std::filesystem;
+
+trial::RunRecord sample_run(const std::string& experiment, const std::string& planner, int repeat) {
+  trial::RunRecord run;
+  run.experiment = experiment;
+  run.planner = planner;
+  run.repeat = repeat;
+  run.scene_seed = 18446744073709551557ull;  // above 2^63: stays unsigned
+  run.objects = 3;
+  run.limits.max_attempts = 7;
+  run.limits.count_unexecuted = true;
+  run.end = trial::RunEnd::kFailureCap;
+  run.object_names = {"soap_bar", "baseball", "flashlight"};
+  run.wall_s = 1.25;
+  for (int i = 1; i <= 3; ++i) {
+    trial::AttemptRecord a;
+    a.attempt = i;
+    a.seed = 1234567890123ull * i;
+    a.planner = planner;
+    a.outcome = i == 2 ? trial::Outcome::kSlipped : trial::Outcome::kSuccess;
+    a.reason = i == 2 ? "lost while lifting, \"quoted\"" : "";
+    a.object = "baseball";
+    a.target = "baseball";
+    a.rank = i;
+    a.push = i == 3;
+    a.score = 0.1 + 0.2;  // 0.30000000000000004: no decimal rounding on the way
+    a.grasp_position_m = {0.1 / 3, -std::numeric_limits<double>::infinity(), 1e-300};
+    a.grasp_yaw_rad = -std::acos(-1.0);
+    a.opening_m = 0.085;
+    a.knocked_out = i - 1;
+    a.remaining = 3 - i;
+    a.moved_m = i == 1 ? std::numeric_limits<double>::quiet_NaN() : 0.0123;
+    a.plan_ms = 2.2;
+    a.render_ms = 14.0;
+    a.attempt_ms = 340.5;
+    a.sim_time_s = 6.2;
+    a.executed = i != 3;
+    run.attempts.push_back(a);
+  }
+  return run;
+}
+
+TEST(RunRecordJson, EveryFieldReadsBackBitForBit) {
+  const trial::RunRecord run = sample_run("x", "gdi", 2);
+  const nlohmann::json j = trial::run_record_json(run);
+  const trial::RunRecord back = trial::run_record_from_json(nlohmann::json::parse(j.dump()));
+  EXPECT_EQ(trial::run_record_json(back), j);
+  EXPECT_EQ(back.scene_seed, run.scene_seed);
+  EXPECT_EQ(back.attempts[0].score, run.attempts[0].score);
+  EXPECT_EQ(back.attempts[0].grasp_position_m.x(), run.attempts[0].grasp_position_m.x());
+  EXPECT_TRUE(std::isinf(back.attempts[0].grasp_position_m.y()));
+  EXPECT_TRUE(std::isnan(back.attempts[0].moved_m));
+  EXPECT_FALSE(back.attempts[2].executed);
+  EXPECT_EQ(trial::attempts_fingerprint({back}), trial::attempts_fingerprint({run}));
+  trial::ReportProvenance p;
+  EXPECT_EQ(trial::runs_csv(p, {back}), trial::runs_csv(p, {run}));
+}
+
+TEST(RunRecordJson, ABadRecordNamesTheField) {
+  nlohmann::json j = trial::run_record_json(sample_run("x", "gdi", 0));
+  j["attempts"][1]["outcome"] = "teleported";
+  try {
+    trial::run_record_from_json(j);
+    FAIL() << "accepted an unknown outcome";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("attempts[1].outcome"), std::string::npos) << e.what();
+  }
+  j = trial::run_record_json(sample_run("x", "gdi", 0));
+  j.erase("scene_seed");
+  EXPECT_THROW(trial::run_record_from_json(j), std::invalid_argument);
+}
+
+TEST(SweepPlan, EveryBuiltInExperimentReadsBackFromItsJson) {
+  const auto names = bench::experiment_names();
+  ASSERT_GE(names.size(), 10u);
+  for (const auto& name : names) {
+    const bench::Experiment e = bench::read_experiment(bench::experiment_path(name));
+    const bench::Experiment back = bench::experiment_from_json(e.to_json(), "test");
+    EXPECT_EQ(back.to_json(), e.to_json()) << name;
+    EXPECT_EQ(bench::make_jobs({back}).size(), bench::make_jobs({e}).size());
+    EXPECT_EQ(bench::make_jobs({back}).back().run_seed, bench::make_jobs({e}).back().run_seed);
+  }
+  // Fields a file rarely sets.
+  bench::Experiment e = bench::read_experiment(bench::experiment_path(names.front()));
+  e.scene.drop_spread = 0.25;
+  e.scene.keep_first = true;
+  e.grid = {{"k.max", "8"}};
+  e.name = "other_name";
+  e.sleep.enabled = false;
+  const bench::Experiment back = bench::experiment_from_json(e.to_json(), "test");
+  EXPECT_EQ(back.to_json(), e.to_json());
+  EXPECT_EQ(back.scene.drop_spread, 0.25);
+  EXPECT_TRUE(back.scene.keep_first);
+}
+
+TEST(SweepPlan, GridAxesParseAndRejectBadText) {
+  const bench::GridAxis a = bench::parse_grid_axis("plan.gdi.score=max_deviation,free_fraction");
+  EXPECT_EQ(a.key, "plan.gdi.score");
+  EXPECT_EQ(a.values, (std::vector<std::string>{"max_deviation", "free_fraction"}));
+  const bench::GridAxis b = bench::parse_grid_axis("planners=[gdi,oracle],[random]");
+  EXPECT_EQ(b.values, (std::vector<std::string>{"[gdi,oracle]", "[random]"}));
+  for (const std::string bad : {"k.max", "=8", "k.max=", "k.max=8,,12", "k.max=8,8", "K.Max=8", "k..max=8"})
+    EXPECT_THROW(bench::parse_grid_axis(bad), std::invalid_argument) << bad;
+}
+
+TEST(SweepPlan, AGridIsTheCrossProductOnTheSameScenes) {
+  const std::string path = bench::experiment_path("table3_clutter_red_10");
+  const bench::Experiment base = bench::read_experiment(path);
+  const auto points = bench::expand_grid(
+      path, {bench::parse_grid_axis("k.max=8,12"), bench::parse_grid_axis("attempt.grip_force_n=40,60,80")});
+  ASSERT_EQ(points.size(), 6u);
+  EXPECT_EQ(points[0].name, "table3_clutter_red_10__k_max_8__attempt_grip_force_n_40");
+  EXPECT_EQ(points[5].name, "table3_clutter_red_10__k_max_12__attempt_grip_force_n_80");
+  EXPECT_EQ(points[0].k.k_max, 8);
+  EXPECT_EQ(points[5].k.k_max, 12);
+  EXPECT_EQ(points[1].attempt.grip_force_n, 60.0);
+  for (const auto& p : points) {
+    EXPECT_EQ(p.table, "extra");
+    EXPECT_EQ(p.seed, base.seed);
+    EXPECT_EQ(bench::scene_seed(p, 3), bench::scene_seed(base, 3));
+    EXPECT_NE(p.label.find("k.max="), std::string::npos);
+    EXPECT_EQ(bench::experiment_from_json(p.to_json(), "test").to_json(), p.to_json());
+  }
+  // A key the file does not have is made; a bad value is the file's error.
+  EXPECT_EQ(bench::expand_grid(path, {bench::parse_grid_axis("plan.gdi.samples_across=4,6")})[1].plan.gdi.samples_across,
+            6);
+  EXPECT_THROW(bench::expand_grid(path, {bench::parse_grid_axis("k.max=-3")}), io::InputError);
+  EXPECT_THROW(bench::expand_grid(path, {bench::parse_grid_axis("no_such_key=1")}), io::InputError);
+  EXPECT_THROW(bench::expand_grid(path, {bench::parse_grid_axis("k.max=8"), bench::parse_grid_axis("k.max=12")}),
+               io::InputError);
+}
+
+TEST(SweepPlan, ShardsSplitTheRunsExactlyOnce) {
+  EXPECT_EQ(bench::parse_shard("2/3").index, 2);
+  EXPECT_EQ(bench::parse_shard("2/3").count, 3);
+  for (const std::string bad : {"3/3", "-1/3", "1/0", "1", "1/2x", "a/b", "0/10001"})
+    EXPECT_THROW(bench::parse_shard(bad), std::invalid_argument) << bad;
+  std::vector<int> owners(100, 0);
+  for (int i = 0; i < 7; ++i) {
+    const bench::Shard s = bench::parse_shard(std::to_string(i) + "/7");
+    for (std::size_t j = 0; j < owners.size(); ++j) owners[j] += s.owns(j);
+  }
+  for (int n : owners) EXPECT_EQ(n, 1);
+}
+
+class SweepDir : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("binpick_sweep_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    bench::Experiment e = bench::read_experiment(bench::experiment_path("table3_separated_red_8"));
+    e.repeats = 2;
+    e.planners = {*trial::method_from_string("gdi"), *trial::method_from_string("oracle")};
+    sweep_.command = "binpick sweep --experiment table3_separated_red_8";
+    sweep_.version = "test";
+    sweep_.experiments = {e};
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string dir(const std::string& sub = "") const { return (dir_ / sub).string(); }
+  fs::path dir_;
+  bench::Sweep sweep_;
+};
+
+TEST_F(SweepDir, RecordsReadBackAndTheReportIsTheSameFromAnySplit) {
+  bench::start_sweep(dir("whole"), sweep_);
+  EXPECT_EQ(bench::open_sweep(dir("whole")).to_json(), sweep_.to_json());
+  std::vector<trial::RunRecord> runs;
+  for (const auto& job : sweep_.jobs()) runs.push_back(sample_run(job.experiment->name, job.planner.name, job.repeat));
+  ASSERT_EQ(runs.size(), 4u);
+  for (const auto& r : runs) bench::write_run(dir("whole"), r);
+  // Two shards in two folders.
+  bench::start_sweep(dir("a"), sweep_);
+  bench::start_sweep(dir("b"), sweep_);
+  for (std::size_t i = 0; i < runs.size(); ++i) bench::write_run(dir(i % 2 ? "b" : "a"), runs[i]);
+  // A write a kill interrupted is dropped, not read.
+  std::ofstream(dir_ / "a" / "runs" / "x__gdi__r0009.json.tmp-binpick") << "{\"half";
+  const bench::Collected whole = bench::collect_runs(sweep_, {dir("whole")});
+  const bench::Collected merged = bench::collect_runs(sweep_, {dir("a"), dir("b")});
+  EXPECT_TRUE(whole.missing.empty());
+  EXPECT_TRUE(merged.missing.empty());
+  EXPECT_FALSE(fs::exists(dir_ / "a" / "runs" / "x__gdi__r0009.json.tmp-binpick"));
+  const auto w = bench::report_files(sweep_, whole.runs).files();
+  const auto m = bench::report_files(sweep_, merged.runs).files();
+  ASSERT_EQ(w.size(), m.size());
+  for (std::size_t i = 0; i < w.size(); ++i) EXPECT_EQ(w[i], m[i]) << w[i].first;
+  // In memory, before any file: the same bytes too.
+  const auto direct = bench::report_files(sweep_, runs).files();
+  for (std::size_t i = 0; i < w.size(); ++i) EXPECT_EQ(w[i], direct[i]) << w[i].first;
+  // A folder counted twice counts each run once.
+  EXPECT_EQ(bench::collect_runs(sweep_, {dir("a"), dir("whole"), dir("b")}).runs.size(), 4u);
+  // One run missing is listed.
+  fs::remove(dir_ / "b" / "runs" / (bench::run_id(sweep_.jobs()[1]) + ".json"));
+  const bench::Collected part = bench::collect_runs(sweep_, {dir("a"), dir("b")});
+  EXPECT_EQ(part.runs.size(), 3u);
+  EXPECT_EQ(part.missing, std::vector<std::string>{bench::run_id(sweep_.jobs()[1])});
+}
+
+TEST_F(SweepDir, FoldersOfAnotherPlanOrOtherResultsDoNotMerge) {
+  bench::start_sweep(dir("a"), sweep_);
+  bench::Sweep other = sweep_;
+  other.experiments[0].repeats = 3;
+  bench::start_sweep(dir("b"), other);
+  EXPECT_THROW(bench::collect_runs(sweep_, {dir("a"), dir("b")}), io::InputError);
+  bench::start_sweep(dir("b"), sweep_);
+  const auto job = sweep_.jobs()[0];
+  trial::RunRecord r = sample_run(job.experiment->name, job.planner.name, job.repeat);
+  bench::write_run(dir("a"), r);
+  r.attempts[0].outcome = trial::Outcome::kCollision;
+  bench::write_run(dir("b"), r);
+  EXPECT_THROW(bench::collect_runs(sweep_, {dir("a"), dir("b")}), io::InputError);
+}
+
+TEST_F(SweepDir, StartingAfreshDropsTheOldRunsAndBadFilesAreNamed) {
+  bench::start_sweep(dir("a"), sweep_);
+  const auto job = sweep_.jobs()[0];
+  bench::write_run(dir("a"), sample_run(job.experiment->name, job.planner.name, job.repeat));
+  EXPECT_EQ(bench::finished_runs(dir("a")).size(), 1u);
+  bench::start_sweep(dir("a"), sweep_);
+  EXPECT_TRUE(bench::finished_runs(dir("a")).empty());
+  std::ofstream(dir_ / "a" / "runs" / "broken__gdi__r0000.json") << "{\"experiment\": ";
+  try {
+    bench::finished_runs(dir("a"));
+    FAIL() << "read a broken record";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken__gdi__r0000.json"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(bench::open_sweep(dir("nowhere")), io::InputError);
+  std::ofstream(dir_ / "a" / "sweep.json") << "{}";
+  EXPECT_THROW(bench::open_sweep(dir("a")), io::InputError);
+}
+
+TEST(SlurmScripts, TheArrayResumesItsShardAndTheReportReadsTheFolder) {
+  bench::SlurmJob job;
+  job.binpick = "/opt/bin/binpick";
+  job.dir = "/shared/it's here";
+  job.tasks = 8;
+  job.cpus_per_task = 2;
+  job.partition = "batch";
+  job.time_limit = "01:00:00";
+  const std::string array = bench::slurm_array_script(job);
+  EXPECT_NE(array.find("#SBATCH --array=0-7\n"), std::string::npos) << array;
+  EXPECT_NE(array.find("#SBATCH --cpus-per-task=2\n"), std::string::npos);
+  EXPECT_NE(array.find("#SBATCH --partition=batch\n"), std::string::npos);
+  EXPECT_NE(array.find("#SBATCH --time=01:00:00\n"), std::string::npos);
+  EXPECT_NE(array.find("exec '/opt/bin/binpick' sweep --resume '/shared/it'\\''s here' --shard \"${SLURM_ARRAY_TASK_ID}/8\""),
+            std::string::npos)
+      << array;
+  const std::string report = bench::slurm_report_script(job);
+  EXPECT_NE(report.find("exec '/opt/bin/binpick' report '/shared/it'\\''s here'\n"), std::string::npos) << report;
+  EXPECT_EQ(report.find("--array"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace binpick
