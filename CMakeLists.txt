@@ -56,6 +56,8 @@ install(TARGETS binpick_core EXPORT binpickTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS binpick binpick-driver RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS binpick_full RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/binpick)
+install(TARGETS binpick_video LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/binpick)
 install(EXPORT binpickTargets NAMESPACE binpick:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/binpick)
 configure_package_config_file(cmake/binpickConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/binpickConfig.cmake

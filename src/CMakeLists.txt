@@ -52,15 +52,21 @@ target_link_libraries(binpick_sim PUBLIC binpick::core binpick::robot binpick::o
 
 # binpick::io — the edges: depth, camera and config files, results.
 find_package(yaml-cpp REQUIRED)
+# PNG and TIFF through libpng and libtiff themselves: OpenCV's imgcodecs
+# brings about a hundred libraries (GDAL's) that every process then loads.
+find_package(PNG REQUIRED)
+find_package(TIFF REQUIRED)
 add_library(binpick_io
   io/depth_io.cpp
   io/camera_io.cpp
   io/config_io.cpp
-  io/results_io.cpp)
+  io/results_io.cpp
+  io/image_codec.cpp)
 add_library(binpick::io ALIAS binpick_io)
+target_include_directories(binpick_io PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(binpick_io
   PUBLIC binpick::core nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp opencv_imgcodecs binpick_warnings)
+  PRIVATE yaml-cpp PNG::PNG TIFF::TIFF binpick_warnings)
 
 # binpick::experiments — experiment files and the runner that plays them in
 # the simulated cell on every core (binpick::trial's loop over binpick::sim).
@@ -93,13 +99,35 @@ add_subdirectory(serve)
 # The binpick command line.
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
-add_executable(binpick cli/main.cpp cli/plan_command.cpp cli/render_command.cpp cli/objects_command.cpp cli/trial_command.cpp
-  cli/serve_command.cpp)
-add_dependencies(binpick binpick_version_header)
-target_include_directories(binpick PRIVATE ${BINPICK_GENERATED_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(binpick PRIVATE binpick::core binpick::io binpick::synthetic binpick::sim binpick::objects
-                      binpick::experiments binpick::virtual_cell opencv_videoio
-                      CLI11::CLI11 spdlog::spdlog opencv_imgcodecs binpick_warnings)
+# binpick: `plan` and `scene` with the grasp core and the readers alone (a
+# frame in well under 50 ms); the other subcommands are binpick-full's,
+# which binpick runs for them (cli/app.hpp).
+add_library(binpick_cli_plan OBJECT cli/app.cpp cli/plan_command.cpp)
+add_dependencies(binpick_cli_plan binpick_version_header)
+target_include_directories(binpick_cli_plan PRIVATE ${BINPICK_GENERATED_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(binpick_cli_plan PRIVATE binpick::core binpick::io binpick::synthetic CLI11::CLI11 spdlog::spdlog
+                      binpick_warnings)
+add_executable(binpick cli/front_main.cpp)
+add_dependencies(binpick binpick_full)
+target_include_directories(binpick PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(binpick PRIVATE BINPICK_LIBEXEC_DIR="${CMAKE_INSTALL_FULL_LIBEXECDIR}/binpick")
+target_link_libraries(binpick PRIVATE binpick_cli_plan binpick::core binpick::io binpick::synthetic CLI11::CLI11
+                      spdlog::spdlog binpick_warnings)
+add_executable(binpick_full cli/main.cpp cli/render_command.cpp cli/objects_command.cpp cli/trial_command.cpp
+  cli/serve_command.cpp cli/video_file.cpp)
+set_target_properties(binpick_full PROPERTIES OUTPUT_NAME binpick-full)
+add_dependencies(binpick_full binpick_version_header binpick_video)
+target_include_directories(binpick_full PRIVATE ${BINPICK_GENERATED_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(binpick_full PRIVATE BINPICK_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/binpick")
+target_link_libraries(binpick_full PRIVATE binpick_cli_plan binpick::core binpick::io binpick::synthetic binpick::sim
+                      binpick::objects binpick::experiments binpick::virtual_cell
+                      CLI11::CLI11 spdlog::spdlog ${CMAKE_DL_LIBS} binpick_warnings)
+# --video's MP4 writer, OpenCV's videoio: a plugin binpick loads only when a
+# video is asked for (cli/video_plugin.hpp), beside the executable.
+add_library(binpick_video MODULE cli/video_plugin.cpp)
+target_include_directories(binpick_video PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(binpick_video PRIVATE opencv_core opencv_videoio binpick_warnings)
+set_target_properties(binpick_video PROPERTIES PREFIX "lib" OUTPUT_NAME binpick_video)
 
 # The real cell's executable: the same grasp core, the driver's adapters.
 add_executable(binpick-driver cli/driver_main.cpp cli/driver_run.cpp)

@@ -7,6 +7,8 @@ set -euo pipefail
 packages=(
   build-essential cmake git pkg-config
   libeigen3-dev libopencv-dev
+  # PNG and TIFF depth files and pictures (binpick::io reads and writes them itself).
+  libpng-dev libtiff-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libspdlog-dev
   liburdfdom-dev

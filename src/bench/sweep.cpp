@@ -1,5 +1,7 @@
 #include "binpick/bench/sweep.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -113,6 +115,23 @@ Shard parse_shard(const std::string& text) {
       s.index < 0 || s.index >= s.count)
     throw std::invalid_argument("--shard '" + text + "': expected I/N with 0 <= I < N <= 10000");
   return s;
+}
+
+std::vector<std::size_t> shard_jobs(const std::vector<RunJob>& jobs, const Shard& shard) {
+  // FNV-1a, 64 bits: the same order on every machine and compiler.
+  const auto hash = [](const std::string& text) {
+    std::uint64_t h = 14695981039346656037ull;
+    for (const char c : text) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    return h;
+  };
+  std::vector<std::pair<std::uint64_t, std::size_t>> order;
+  for (std::size_t i = 0; i < jobs.size(); ++i) order.emplace_back(hash(run_id(jobs[i])), i);
+  std::sort(order.begin(), order.end());
+  std::vector<std::size_t> mine;
+  for (std::size_t k = 0; k < order.size(); ++k)
+    if (static_cast<int>(k % static_cast<std::size_t>(shard.count)) == shard.index) mine.push_back(order[k].second);
+  std::sort(mine.begin(), mine.end());
+  return mine;
 }
 
 void start_sweep(const std::string& dir, const Sweep& sweep) {

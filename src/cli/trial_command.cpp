@@ -14,7 +14,6 @@
 #include <thread>
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 #include <spdlog/spdlog.h>
 
 #include "binpick/core/visualize.hpp"
@@ -25,6 +24,7 @@
 #include "binpick/bench/sweep.hpp"
 #include "binpick/version.hpp"
 #include "cli/commands.hpp"
+#include "cli/video_plugin.hpp"
 
 namespace binpick::cli {
 namespace {
@@ -63,24 +63,23 @@ class VideoRecorder {
  public:
   VideoRecorder(const std::string& path, sim::TrialCell& cell) : path_(path), cell_(cell) {
     tmp_ = path + ".part.mp4";
-    if (!writer_.open(tmp_, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 15.0, cv::Size(640, 480)))
-      throw io::InputError(path, "cannot open an MP4 writer (OpenCV videoio without an MPEG-4 encoder?)");
+    writer_ = std::make_unique<VideoFile>(tmp_, 15.0, 640, 480);
     cell.set_step_hook([this] {
       if (cell_.time_s() + 1e-9 < next_) return;
       next_ += 1.0 / 15.0;
-      writer_.write(cell_.render_rgb("overview"));
+      writer_->write(cell_.render_rgb("overview"));
       ++frames_;
     });
   }
   ~VideoRecorder() {
     if (!finished_) {
-      writer_.release();
+      writer_.reset();
       std::error_code ec;
       fs::remove(tmp_, ec);
     }
   }
   void finish() {
-    writer_.release();
+    writer_->close();
     fs::rename(tmp_, path_);
     finished_ = true;
   }
@@ -89,7 +88,7 @@ class VideoRecorder {
  private:
   std::string path_, tmp_;
   sim::TrialCell& cell_;
-  cv::VideoWriter writer_;
+  std::unique_ptr<VideoFile> writer_;
   double next_ = 0.0;
   int frames_ = 0;
   bool finished_ = false;
@@ -378,12 +377,10 @@ int execute(const bench::Sweep& sweep, const std::string& dir, bool fresh, const
   const std::vector<bench::RunJob> all = sweep.jobs();
   const std::map<std::string, trial::RunRecord> done = bench::finished_runs(dir);
   std::vector<bench::RunJob> jobs;
-  std::size_t owned = 0;
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    if (!shard.owns(i)) continue;
-    ++owned;
+  const std::vector<std::size_t> mine = bench::shard_jobs(all, shard);
+  const std::size_t owned = mine.size();
+  for (const std::size_t i : mine)
     if (!done.count(bench::run_id(all[i]))) jobs.push_back(all[i]);
-  }
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   spdlog::info("{}: {} experiment(s), {} run(s){}, {} finished, {} to run on {} thread(s), results to {}", who,
                sweep.experiments.size(), all.size(),
@@ -670,10 +667,11 @@ void batch_options(CLI::App* sub, TrialOptions& o, CLI::Option* out, const std::
       "Go on with the sweep in DIR (made by binpick sweep, reproduce or trial, killed or not): its plan from "
       "DIR/sweep.json, only the runs not yet finished (an interrupted run again from its start), then the report");
   resume->excludes(out);
+  resume->excludes(sub->get_option("--no-sleep"));
   for (CLI::Option* p : plan) resume->excludes(p);
-  sub->add_option("--shard", o.shard,
-                  "Run only shard I of N: the runs whose index is I modulo N (no report; binpick report DIR... "
-                  "merges the shards)")
+  CLI::Option* shard = sub->add_option("--shard", o.shard,
+                  "Run only shard I of N: one N-th of the runs, a mix of experiments, planners and repeats (no "
+                  "report; binpick report DIR... merges the shards)")
       ->check([](const std::string& v) {
         try {
           bench::parse_shard(v);
@@ -687,6 +685,7 @@ void batch_options(CLI::App* sub, TrialOptions& o, CLI::Option* out, const std::
       "--slurm", o.slurm,
       "Run on a Slurm cluster: write DIR/slurm/array.sbatch (a job array, one task a shard, each "
       "`binpick sweep --resume DIR --shard I/N`) and DIR/slurm/report.sbatch (binpick report DIR), and run nothing here");
+  slurm->excludes(shard);
   sub->add_option("--tasks", o.tasks, "--slurm: array tasks (shards)")->check(CLI::Range(1, 10000))->capture_default_str();
   sub->add_option("--cpus-per-task", o.cpus_per_task, "--slurm: simulations at once in each task")
       ->check(CLI::Range(1, 256))

@@ -11,13 +11,13 @@
 #include <iterator>
 #include <limits>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 #include <vector>
 
 #include "binpick/io/error.hpp"
+#include "io/image_codec.hpp"
 
 namespace binpick::io {
 namespace {
@@ -87,23 +87,6 @@ std::string describe_type(const cv::Mat& m) {
   return depth + " " + std::to_string(m.channels()) + "-channel (colour)";
 }
 
-cv::Mat decode_image(const std::string& path, const Bytes& bytes, const std::string& format) {
-  cv::Mat image;
-  try {
-    // IMREAD_UNCHANGED keeps 16-bit and float samples and skips EXIF rotation.
-    image = cv::imdecode(
-        cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<std::uint8_t*>(bytes.data())),
-        cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    throw InputError(path,
-                     "cannot decode " + format + ": corrupt or truncated image (" + e.err + ")");
-  }
-  if (image.empty()) {
-    throw InputError(path, "cannot decode " + format + ": corrupt or truncated image");
-  }
-  return image;
-}
-
 DepthImage counts_to_metres(const cv::Mat& counts, double unit_m) {
   DepthImage depth;
   // 0 counts stay 0 (invalid); others scale exactly as unit * count.
@@ -116,7 +99,7 @@ DepthImage read_png(const std::string& path, const Bytes& bytes, double unit_m) 
   if (!starts_with(bytes, kSignature, 8)) {
     throw InputError(path, "not a PNG file: corrupt or wrong extension (no PNG signature)");
   }
-  const cv::Mat image = decode_image(path, bytes, "PNG");
+  const cv::Mat image = detail::decode_png(path, bytes);
   if (image.type() != CV_16UC1) {
     throw InputError(path, "not a depth image: " + describe_type(image) +
                                " PNG, expected 16-bit single channel");
@@ -128,7 +111,7 @@ DepthImage read_tiff(const std::string& path, const Bytes& bytes) {
   const bool tiff = starts_with(bytes, "II*\0", 4) || starts_with(bytes, "MM\0*", 4) ||
                     starts_with(bytes, "II+\0", 4) || starts_with(bytes, "MM\0+", 4);
   if (!tiff) throw InputError(path, "not a TIFF file: corrupt or wrong extension (no TIFF header)");
-  const cv::Mat image = decode_image(path, bytes, "TIFF");
+  const cv::Mat image = detail::decode_tiff(path, bytes);
   if (image.type() != CV_32FC1) {
     throw InputError(path, "not a depth image: " + describe_type(image) +
                                " TIFF, expected 32-bit float single channel (metres)");
@@ -434,11 +417,7 @@ std::vector<std::uint8_t> encode_depth_png(const DepthImage& depth, double unit_
       out[c] = static_cast<std::uint16_t>(n);
     }
   }
-  std::vector<std::uint8_t> bytes;
-  if (!cv::imencode(".png", counts, bytes)) {
-    throw std::runtime_error("encode_depth_png: PNG encoding failed");
-  }
-  return bytes;
+  return detail::encode_png(counts);
 }
 
 std::vector<std::uint8_t> encode_npy(const cv::Mat& matrix) {

@@ -13,10 +13,10 @@
 #include <utility>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include "binpick/io/config_io.hpp"
 #include "binpick/io/error.hpp"
+#include "io/image_codec.hpp"
 
 namespace binpick::io {
 namespace {
@@ -200,9 +200,7 @@ class Transaction {
 }  // namespace
 
 std::vector<std::uint8_t> encode_png(const cv::Mat& image) {
-  std::vector<std::uint8_t> bytes;
-  if (!cv::imencode(".png", image, bytes)) throw std::runtime_error("PNG encoding failed");
-  return bytes;
+  return detail::encode_png(image);
 }
 
 json plan_result_json(const Provenance& provenance, const PlanConfig& config,

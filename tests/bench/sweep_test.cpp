@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <set>
 
 #include "binpick/bench/sweep.hpp"
 #include "binpick/io/error.hpp"
@@ -153,12 +154,23 @@ TEST(SweepPlan, ShardsSplitTheRunsExactlyOnce) {
   EXPECT_EQ(bench::parse_shard("2/3").count, 3);
   for (const std::string bad : {"3/3", "-1/3", "1/0", "1", "1/2x", "a/b", "0/10001"})
     EXPECT_THROW(bench::parse_shard(bad), std::invalid_argument) << bad;
-  std::vector<int> owners(100, 0);
+  bench::Experiment e = bench::read_experiment(bench::experiment_path("table3_clutter_red_10"));
+  e.repeats = 10;  // 7 planners: 70 runs
+  const auto jobs = bench::make_jobs({e});
+  std::vector<int> owners(jobs.size(), 0);
   for (int i = 0; i < 7; ++i) {
-    const bench::Shard s = bench::parse_shard(std::to_string(i) + "/7");
-    for (std::size_t j = 0; j < owners.size(); ++j) owners[j] += s.owns(j);
+    const auto mine = bench::shard_jobs(jobs, bench::parse_shard(std::to_string(i) + "/7"));
+    EXPECT_EQ(mine.size(), 10u);
+    EXPECT_TRUE(std::is_sorted(mine.begin(), mine.end()));
+    std::set<std::string> planners;
+    for (const auto j : mine) {
+      ++owners[j];
+      planners.insert(jobs[j].planner.name);
+    }
+    EXPECT_GE(planners.size(), 3u) << "shard " << i << " is one planner's";  // dealt in order, each would be one
   }
   for (int n : owners) EXPECT_EQ(n, 1);
+  EXPECT_EQ(bench::shard_jobs(jobs, bench::Shard{}).size(), jobs.size());
 }
 
 class SweepDir : public ::testing::Test {

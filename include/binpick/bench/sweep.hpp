@@ -43,13 +43,18 @@ Sweep sweep_from_json(const nlohmann::json& j, const std::string& where);
 std::string run_id(const std::string& experiment, const std::string& planner, int repeat);
 std::string run_id(const RunJob& job);
 
-/// `--shard I/N`: the runs whose index in the sweep is I modulo N.
+/// `--shard I/N`: one N-th of the runs, the same whatever the machine.
 struct Shard {
   int index = 0;
   int count = 1;
   bool whole() const { return count == 1; }
-  bool owns(std::size_t job) const { return static_cast<int>(job % static_cast<std::size_t>(count)) == index; }
 };
+/// The indices (in `jobs`) of the shard's runs, in the sweep's order. The
+/// runs are dealt out round-robin in an order shuffled by a hash of their
+/// IDs, so every shard gets as many runs as any other (to one) and a mix of
+/// experiments, planners and repeats: dealt in the sweep's order, a sweep
+/// of two planners split in two gave one shard every oracle run.
+std::vector<std::size_t> shard_jobs(const std::vector<RunJob>& jobs, const Shard& shard);
 /// "I/N" with 0 <= I < N <= 10000. Throws std::invalid_argument.
 Shard parse_shard(const std::string& text);
 

@@ -29,8 +29,9 @@ struct Provenance {
 nlohmann::json plan_result_json(const Provenance& provenance, const PlanConfig& config,
                                 const PlanInput& input, const PlanResult& result);
 
-/// PNG bytes of an 8-bit (1 or 3 channel) or 16-bit image. Throws
-/// std::runtime_error when OpenCV cannot encode it.
+/// PNG bytes (libpng, zlib's fastest level) of an 8- or 16-bit image of 1,
+/// 3 (BGR) or 4 (BGRA) channels. Throws std::invalid_argument for other
+/// types.
 std::vector<std::uint8_t> encode_png(const cv::Mat& image);
 
 /// Files collected in memory and written together: commit() writes each to a
