@@ -6,6 +6,8 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <future>
+#include <map>
 #include <mutex>
 #include <regex>
 #include <set>
@@ -466,6 +468,53 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
   // cores (the noise model's bytes do not depend on it).
   const int cv_threads = cv::getNumThreads();
   if (threads > 1) cv::setNumThreads(1);
+  // A repeat's scene is made once for all its methods: the first of its
+  // jobs to start makes it (with no sleep), the others wait for it; each
+  // copies it into a cell of its own (sim::copy_scene); the last frees it.
+  struct Scene {
+    std::shared_future<std::shared_ptr<const sim::TrialCell>> made;
+    int users = 0;
+  };
+  std::mutex scenes_mutex;
+  std::map<std::pair<const Experiment*, std::uint64_t>, Scene> scenes;
+  for (const RunJob& job : jobs) ++scenes[{job.experiment.get(), job.scene_seed}].users;
+  const auto make_cell = [&](const RunJob& job, const sim::TrialCellConfig& config) {
+    const Experiment& e = *job.experiment;
+    const std::pair<const Experiment*, std::uint64_t> key{&e, job.scene_seed};
+    std::shared_future<std::shared_ptr<const sim::TrialCell>> made;
+    std::promise<std::shared_ptr<const sim::TrialCell>> mine;
+    bool maker = false;
+    {
+      std::lock_guard<std::mutex> lock(scenes_mutex);
+      Scene& scene = scenes[key];
+      if (!scene.made.valid()) {
+        scene.made = mine.get_future().share();
+        maker = true;
+      }
+      made = scene.made;
+    }
+    if (maker) {
+      try {
+        sim::TrialCellConfig awake = config;
+        awake.sleep.enabled = false;
+        mine.set_value(sim::generate_scene(e.scene, catalog, job.scene_seed, awake));
+      } catch (...) {
+        mine.set_exception(std::current_exception());
+      }
+    }
+    const auto release = [&] {
+      std::lock_guard<std::mutex> lock(scenes_mutex);
+      if (--scenes[key].users == 0) scenes.erase(key);
+    };
+    try {
+      std::unique_ptr<sim::TrialCell> cell = sim::copy_scene(*made.get(), catalog, config);
+      release();
+      return cell;
+    } catch (...) {
+      release();
+      throw;
+    }
+  };
   std::atomic<std::size_t> next{0};
   std::mutex failure_mutex;
   std::exception_ptr failure;  // the first on_record exception
@@ -479,7 +528,7 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
         sim::TrialCellConfig cell_config;
         cell_config.sleep = e.sleep;
         if (job.planner.noise_free) cell_config.noise.model = synth::NoiseModel::kNone;
-        std::unique_ptr<sim::TrialCell> cell = sim::generate_scene(e.scene, catalog, job.scene_seed, cell_config);
+        std::unique_ptr<sim::TrialCell> cell = make_cell(job, cell_config);
         if (options.on_cell) options.on_cell(job, *cell);
         const RunConfig rc = run_config(e, job.planner, job.scene_seed);
         trial::Cell c = cell->cell();

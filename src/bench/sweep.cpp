@@ -124,12 +124,18 @@ std::vector<std::size_t> shard_jobs(const std::vector<RunJob>& jobs, const Shard
     for (const char c : text) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
     return h;
   };
-  std::vector<std::pair<std::uint64_t, std::size_t>> order;
-  for (std::size_t i = 0; i < jobs.size(); ++i) order.emplace_back(hash(run_id(jobs[i])), i);
+  // Whole scenes (an experiment's repeat, every method of it: the runner
+  // makes a scene once for them all), dealt round-robin in hashed order.
+  std::map<std::string, std::vector<std::size_t>> scenes;
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    scenes[run_id(jobs[i].experiment->name, "", jobs[i].repeat)].push_back(i);
+  std::vector<std::pair<std::uint64_t, const std::vector<std::size_t>*>> order;
+  for (const auto& [id, members] : scenes) order.emplace_back(hash(id), &members);
   std::sort(order.begin(), order.end());
   std::vector<std::size_t> mine;
   for (std::size_t k = 0; k < order.size(); ++k)
-    if (static_cast<int>(k % static_cast<std::size_t>(shard.count)) == shard.index) mine.push_back(order[k].second);
+    if (static_cast<int>(k % static_cast<std::size_t>(shard.count)) == shard.index)
+      mine.insert(mine.end(), order[k].second->begin(), order[k].second->end());
   std::sort(mine.begin(), mine.end());
   return mine;
 }

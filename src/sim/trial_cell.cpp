@@ -160,6 +160,23 @@ void TrialCell::set_sleep(const SleepConfig& config) {
   arm_->set_sleep(sleep_.get());
 }
 
+void TrialCell::copy_state_from(const TrialCell& other) {
+  const mjModel* a = model_.get();
+  const mjModel* b = other.model_.get();
+  if (a->nq != b->nq || a->nv != b->nv || a->nbody != b->nbody || a->ngeom != b->ngeom || a->nu != b->nu ||
+      a->na != b->na || a->nmocap != b->nmocap || object_bodies_ != other.object_bodies_)
+    throw std::invalid_argument("TrialCell::copy_state_from: another model");
+  if (sleep_ || other.sleep_) throw std::invalid_argument("TrialCell::copy_state_from: a sleeping cell");
+  mj_copyData(data_.get(), a, other.data_.get());
+  mj_copyData(view_.get(), a, other.view_.get());
+  grip_force_n_ = other.grip_force_n_;
+  command_opening_ = other.command_opening_;
+  frames_ = other.frames_;
+  out_of_play_ = other.out_of_play_;
+  taken_out_ = other.taken_out_;
+  std::copy(std::begin(other.warnings_seen_), std::end(other.warnings_seen_), std::begin(warnings_seen_));
+}
+
 trial::Cell TrialCell::cell() {
   trial::Cell c;
   c.depth = this;

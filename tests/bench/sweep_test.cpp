@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 
 #include "binpick/bench/sweep.hpp"
@@ -158,17 +159,19 @@ TEST(SweepPlan, ShardsSplitTheRunsExactlyOnce) {
   e.repeats = 10;  // 7 planners: 70 runs
   const auto jobs = bench::make_jobs({e});
   std::vector<int> owners(jobs.size(), 0);
-  for (int i = 0; i < 7; ++i) {
-    const auto mine = bench::shard_jobs(jobs, bench::parse_shard(std::to_string(i) + "/7"));
-    EXPECT_EQ(mine.size(), 10u);
+  std::set<int> sizes;
+  for (int i = 0; i < 3; ++i) {
+    const auto mine = bench::shard_jobs(jobs, bench::parse_shard(std::to_string(i) + "/3"));
+    sizes.insert(static_cast<int>(mine.size()));
     EXPECT_TRUE(std::is_sorted(mine.begin(), mine.end()));
-    std::set<std::string> planners;
+    std::map<int, int> per_repeat;  // whole scenes: every planner of a repeat
     for (const auto j : mine) {
       ++owners[j];
-      planners.insert(jobs[j].planner.name);
+      ++per_repeat[jobs[j].repeat];
     }
-    EXPECT_GE(planners.size(), 3u) << "shard " << i << " is one planner's";  // dealt in order, each would be one
+    for (const auto& [repeat, n] : per_repeat) EXPECT_EQ(n, 7) << "repeat " << repeat << " split";
   }
+  EXPECT_EQ(sizes, (std::set<int>{21, 28}));  // 10 scenes in 3: 4, 3, 3
   for (int n : owners) EXPECT_EQ(n, 1);
   EXPECT_EQ(bench::shard_jobs(jobs, bench::Shard{}).size(), jobs.size());
 }

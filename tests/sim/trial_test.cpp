@@ -459,3 +459,51 @@ TEST(TrialRun, APlannersRunsDoNotDependOnPicturesOrOtherPlanners) {
 
 }  // namespace
 }  // namespace binpick
+
+namespace binpick {
+namespace {
+
+// The runner makes a repeat's scene once and copies it for each method
+// (sim::copy_scene): a copy must run as a scene made for that method does,
+// bit for bit, with sleep and with the noise-free camera too.
+TEST(TrialRun, AScenesCopyRunsAsTheSceneMadeForIt) {
+  bench::Experiment e = separated_three();
+  e.scene.environment = "bin";
+  e.scene.arrangement = sim::Arrangement::kClutter;
+  e.scene.objects = 4;
+  e.limits.max_attempts = 4;
+  const std::uint64_t seed = bench::scene_seed(e, 0);
+  for (const std::string name : {"gdi", "gdi_share_noise_free"}) {
+    const trial::Method method = *trial::method_from_string(name);
+    sim::TrialCellConfig config;
+    config.sleep = e.sleep;
+    if (method.noise_free) config.noise.model = synth::NoiseModel::kNone;
+    const auto run = [&](sim::TrialCell& cell) {
+      trial::Cell c = cell.cell();
+      return trial::run_clear(c, bench::run_config(e, method, seed));
+    };
+    auto made = sim::generate_scene(e.scene, catalog(), seed, config);
+    sim::TrialCellConfig awake = config;
+    awake.sleep.enabled = false;
+    const auto prototype = sim::generate_scene(e.scene, catalog(), seed, awake);
+    auto copy = sim::copy_scene(*prototype, catalog(), config);
+    const trial::RunRecord a = run(*made);
+    const trial::RunRecord b = run(*copy);
+    EXPECT_EQ(trial::attempts_fingerprint({a}), trial::attempts_fingerprint({b})) << name;
+    EXPECT_GE(a.attempts.size(), 2u);
+    EXPECT_EQ(copy->config().noise.model, config.noise.model);
+    EXPECT_TRUE(copy->config().sleep.enabled);
+  }
+  // Not from another scene.
+  bench::Experiment other = e;
+  other.scene.objects = 3;
+  sim::TrialCellConfig awake;
+  awake.sleep.enabled = false;
+  const auto four = sim::generate_scene(e.scene, catalog(), 1, awake);
+  const auto three = sim::generate_scene(other.scene, catalog(), 1, awake);
+  auto target = std::make_unique<sim::TrialCell>(three->spec(), catalog(), three->config());
+  EXPECT_THROW(target->copy_state_from(*four), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace binpick

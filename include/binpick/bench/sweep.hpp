@@ -49,11 +49,13 @@ struct Shard {
   int count = 1;
   bool whole() const { return count == 1; }
 };
-/// The indices (in `jobs`) of the shard's runs, in the sweep's order. The
-/// runs are dealt out round-robin in an order shuffled by a hash of their
-/// IDs, so every shard gets as many runs as any other (to one) and a mix of
-/// experiments, planners and repeats: dealt in the sweep's order, a sweep
-/// of two planners split in two gave one shard every oracle run.
+/// The indices (in `jobs`) of the shard's runs, in the sweep's order. Whole
+/// scenes (an experiment's repeat with all its methods, whose scene the
+/// runner makes once) are dealt out round-robin in an order shuffled by a
+/// hash of their names: every shard gets as many scenes as any other (to
+/// one) and a mix of experiments and repeats. (Runs dealt one by one in the
+/// sweep's order gave, for two methods in two shards, one shard every
+/// oracle run.)
 std::vector<std::size_t> shard_jobs(const std::vector<RunJob>& jobs, const Shard& shard);
 /// "I/N" with 0 <= I < N <= 10000. Throws std::invalid_argument.
 Shard parse_shard(const std::string& text);

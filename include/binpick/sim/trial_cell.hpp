@@ -90,6 +90,12 @@ class TrialCell final : public trial::DepthSource,
   /// Sleeping objects from now on with `config` (replacing any earlier
   /// sleep; every object wakes first), or none when !config.enabled.
   void set_sleep(const SleepConfig& config);
+  /// Takes the whole state of `other`, a cell of the same spec and catalogue
+  /// without sleep (the simulation's data, warnings, gripper command, frame
+  /// count, objects out of play): from here on this cell steps bit for bit
+  /// as `other` would. Throws std::invalid_argument when the models differ
+  /// in size or either sleeps.
+  void copy_state_from(const TrialCell& other);
   /// The sleeping objects; nullptr when sleep is off.
   const Sleep* sleep() const { return sleep_.get(); }
   /// Called after every physics step (e.g. a video recorder); empty: none.
@@ -266,5 +272,12 @@ std::vector<const objects::CatalogEntry*> resolve_pool(const SceneGenConfig& con
 std::unique_ptr<TrialCell> generate_scene(const SceneGenConfig& config, const objects::Catalog& catalog,
                                           std::uint64_t seed, const TrialCellConfig& cell_config,
                                           std::string* retries = nullptr);
+/// A made scene once more, for another method: what generate_scene gives
+/// for `cell_config` when `scene` came from it with a config that differs
+/// at most in the noise model and sleep (its own model compiled, the
+/// settled state copied, no physics run again: a repeat's scene is made
+/// once for all its methods).
+std::unique_ptr<TrialCell> copy_scene(const TrialCell& scene, const objects::Catalog& catalog,
+                                      const TrialCellConfig& cell_config);
 
 }  // namespace binpick::sim
