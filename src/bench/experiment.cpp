@@ -507,7 +507,7 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
       if (--scenes[key].users == 0) scenes.erase(key);
     };
     try {
-      std::unique_ptr<sim::TrialCell> cell = sim::copy_scene(*made.get(), catalog, config);
+      std::unique_ptr<sim::TrialCell> cell = sim::copy_scene(*made.get(), config);
       release();
       return cell;
     } catch (...) {

@@ -343,14 +343,12 @@ std::unique_ptr<TrialCell> generate_scene(const SceneGenConfig& config, const ob
   throw SceneError("no scene after " + std::to_string(config.max_tries) + " tries: " + failures);
 }
 
-std::unique_ptr<TrialCell> copy_scene(const TrialCell& scene, const objects::Catalog& catalog,
-                                      const TrialCellConfig& cell_config) {
+std::unique_ptr<TrialCell> copy_scene(const TrialCell& scene, const TrialCellConfig& cell_config) {
   // As generate_once made it: its noise seed, no sleep while it was made.
   TrialCellConfig cc = cell_config;
   cc.noise_seed = scene.config().noise_seed;
   cc.sleep.enabled = false;
-  auto cell = std::make_unique<TrialCell>(scene.spec(), catalog, cc);
-  cell->copy_state_from(scene);
+  auto cell = std::make_unique<TrialCell>(scene, cc);
   cell->set_sleep(cell_config.sleep);
   return cell;
 }

@@ -54,12 +54,23 @@ void TrialCellConfig::validate() const {
 }
 
 TrialCell::TrialCell(const SceneSpec& spec, const objects::Catalog& catalog, const TrialCellConfig& config)
-    : spec_(spec), config_(config), model_(nullptr, mj_deleteModel), data_(nullptr, mj_deleteData),
+    : TrialCell(spec, config, [&] {
+        if (!spec.arm) throw std::invalid_argument("a trial cell needs the arm (SceneSpec::arm)");
+        mju_user_warning = quiet_warning;
+        return load_scene(spec, catalog);
+      }()) {}
+
+TrialCell::TrialCell(const TrialCell& scene, const TrialCellConfig& config)
+    : TrialCell(scene.spec_, config, ModelPtr(mj_copyModel(nullptr, scene.model_.get()), mj_deleteModel)) {
+  copy_state_from(scene);
+}
+
+TrialCell::TrialCell(const SceneSpec& spec, const TrialCellConfig& config, ModelPtr model)
+    : spec_(spec), config_(config), model_(std::move(model)), data_(nullptr, mj_deleteData),
       view_(nullptr, mj_deleteData) {
   config_.validate();
   if (!spec_.arm) throw std::invalid_argument("a trial cell needs the arm (SceneSpec::arm)");
-  mju_user_warning = quiet_warning;
-  model_ = load_scene(spec_, catalog);
+  if (!model_) throw ModelError("a trial cell without a model (mj_copyModel failed?)");
   data_ = make_data(model_.get());
   view_ = make_data(model_.get());
   mjModel* m = model_.get();

@@ -486,7 +486,7 @@ TEST(TrialRun, AScenesCopyRunsAsTheSceneMadeForIt) {
     sim::TrialCellConfig awake = config;
     awake.sleep.enabled = false;
     const auto prototype = sim::generate_scene(e.scene, catalog(), seed, awake);
-    auto copy = sim::copy_scene(*prototype, catalog(), config);
+    auto copy = sim::copy_scene(*prototype, config);
     const trial::RunRecord a = run(*made);
     const trial::RunRecord b = run(*copy);
     EXPECT_EQ(trial::attempts_fingerprint({a}), trial::attempts_fingerprint({b})) << name;

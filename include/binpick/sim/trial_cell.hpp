@@ -57,6 +57,9 @@ class TrialCell final : public trial::DepthSource,
  public:
   /// Builds `spec` (with the arm) and puts the arm at home, gripper open.
   TrialCell(const SceneSpec& spec, const objects::Catalog& catalog, const TrialCellConfig& config);
+  /// A cell of `scene`'s compiled model (copied, not compiled again) in
+  /// `scene`'s state (copy_state_from), with `config`.
+  TrialCell(const TrialCell& scene, const TrialCellConfig& config);
   ~TrialCell() override;
 
   mjModel* model() { return model_.get(); }
@@ -173,6 +176,7 @@ class TrialCell final : public trial::DepthSource,
   void take_out(const std::string& object) override;
 
  private:
+  TrialCell(const SceneSpec& spec, const TrialCellConfig& config, ModelPtr model);
   enum class Part : unsigned char { kEnvironment, kArm, kGripper, kLeftFinger, kRightFinger, kObject };
   void step();
   void after_step();
@@ -274,10 +278,9 @@ std::unique_ptr<TrialCell> generate_scene(const SceneGenConfig& config, const ob
                                           std::string* retries = nullptr);
 /// A made scene once more, for another method: what generate_scene gives
 /// for `cell_config` when `scene` came from it with a config that differs
-/// at most in the noise model and sleep (its own model compiled, the
-/// settled state copied, no physics run again: a repeat's scene is made
-/// once for all its methods).
-std::unique_ptr<TrialCell> copy_scene(const TrialCell& scene, const objects::Catalog& catalog,
-                                      const TrialCellConfig& cell_config);
+/// at most in the noise model and sleep (the compiled model and the
+/// settled state copied, nothing compiled or run again: a repeat's scene
+/// is made once for all its methods).
+std::unique_ptr<TrialCell> copy_scene(const TrialCell& scene, const TrialCellConfig& cell_config);
 
 }  // namespace binpick::sim
