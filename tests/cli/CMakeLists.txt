@@ -21,7 +21,10 @@ target_link_libraries(virtual_cell_tests PRIVATE binpick::io GTest::gtest GTest:
 target_compile_definitions(virtual_cell_tests PRIVATE BINPICK_EXE="$<TARGET_FILE:binpick>"
                            BINPICK_DRIVER_EXE="$<TARGET_FILE:binpick-driver>" BINPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(virtual_cell_tests binpick binpick-driver)
-gtest_discover_tests(virtual_cell_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli TIMEOUT 300)
+# Run alone: the virtual cell is paced by the wall clock (4x real time), and
+# with a sweep's two simulations beside it its RTDE stream fell behind the
+# driver's 25-period staleness check before the injected stall did.
+gtest_discover_tests(virtual_cell_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli TIMEOUT 300 RUN_SERIAL TRUE)
 
 # binpick sweep and report: kill -9 and resume, shards, bad folders (about 2 minutes).
 add_executable(sweep_cli_tests sweep_test.cpp)

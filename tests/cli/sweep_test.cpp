@@ -141,7 +141,10 @@ TEST_F(Sweep, BadFoldersAndOptionsAreOneMessageAndExitTwo) {
 }
 
 TEST_F(Sweep, SlurmScriptsAreWrittenAndNothingRunsHere) {
-  ASSERT_EQ(sh("$B sweep --experiment table2_3_separated_red_15 --quick --slurm --tasks 3 --cpus-per-task 2 --out s"), 0)
+  // Three scenes of one run each: each of the 3 tasks has one.
+  ASSERT_EQ(sh("$B sweep --experiment table2_3_separated_red_15 --quick --repeats 3 --planner oracle --slurm --tasks 3 "
+               "--cpus-per-task 2 --out s"),
+            0)
       << err();
   EXPECT_TRUE(fs::exists(path("s/sweep.json")));
   EXPECT_TRUE(fs::is_empty(path("s/runs")));
@@ -152,7 +155,10 @@ TEST_F(Sweep, SlurmScriptsAreWrittenAndNothingRunsHere) {
   EXPECT_NE(slurp(path("stdout")).find("sbatch --dependency=afterok:"), std::string::npos);
   // The array's task, run by hand, is a shard of the sweep.
   ASSERT_EQ(sh("SLURM_ARRAY_TASK_ID=1 SLURM_CPUS_PER_TASK=1 bash s/slurm/array.sbatch"), 0) << err();
-  EXPECT_FALSE(fs::is_empty(path("s/runs")));
+  int records = 0;
+  for (const auto& e : fs::directory_iterator(path("s/runs"))) records += e.path().extension() == ".json";
+  EXPECT_EQ(records, 1);
+  EXPECT_NE(slurp(path("stdout")).find("shard 1/3: 1 run(s) run"), std::string::npos) << slurp(path("stdout"));
 }
 
 }  // namespace
