@@ -63,7 +63,11 @@ class VideoRecorder {
  public:
   VideoRecorder(const std::string& path, sim::TrialCell& cell) : path_(path), cell_(cell) {
     tmp_ = path + ".part.mp4";
-    writer_ = std::make_unique<VideoFile>(tmp_, 15.0, 640, 480);
+    try {
+      writer_ = std::make_unique<VideoFile>(tmp_, 15.0, 640, 480);
+    } catch (const io::InputError& e) {
+      throw io::InputError(path, e.problem());  // the file asked for, not its temporary name
+    }
     cell.set_step_hook([this] {
       if (cell_.time_s() + 1e-9 < next_) return;
       next_ += 1.0 / 15.0;

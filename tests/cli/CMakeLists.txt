@@ -29,7 +29,8 @@ gtest_discover_tests(virtual_cell_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS c
 # binpick sweep and report: kill -9 and resume, shards, bad folders (about 2 minutes).
 add_executable(sweep_cli_tests sweep_test.cpp)
 target_link_libraries(sweep_cli_tests PRIVATE GTest::gtest GTest::gtest_main binpick_warnings)
-target_compile_definitions(sweep_cli_tests PRIVATE BINPICK_EXE="$<TARGET_FILE:binpick>")
+target_compile_definitions(sweep_cli_tests PRIVATE BINPICK_EXE="$<TARGET_FILE:binpick>"
+                           BINPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(sweep_cli_tests binpick)
 gtest_discover_tests(sweep_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli TIMEOUT 600)
 

@@ -161,4 +161,25 @@ TEST_F(Sweep, SlurmScriptsAreWrittenAndNothingRunsHere) {
   EXPECT_NE(slurp(path("stdout")).find("shard 1/3: 1 run(s) run"), std::string::npos) << slurp(path("stdout"));
 }
 
+// --video goes through libbinpick_video.so (OpenCV's videoio, loaded only
+// then); without the plugin, one line naming the video and exit 2.
+TEST_F(Sweep, TrialVideosGoThroughThePlugin) {
+  const std::string trial = "trial --experiment " + std::string(BINPICK_SOURCE_DIR) +
+                            "/scenes/try/separated_red_3.yaml --planner oracle --repeats 1";
+  ASSERT_EQ(sh("$B " + trial + " --video run.mp4 --out t -q"), 0) << err();
+  const std::string mp4 = slurp(path("run.mp4"));
+  ASSERT_GT(mp4.size(), 10000u);
+  EXPECT_EQ(mp4.substr(4, 4), "ftyp");  // an MPEG-4 file
+  EXPECT_FALSE(fs::exists(path("run.mp4.part.mp4")));
+  // binpick-full alone in a folder: no plugin beside it (nor installed).
+  const fs::path full = fs::path(BINPICK_EXE).parent_path() / "binpick-full";
+  fs::create_directories(path("alone"));
+  fs::copy_file(full, path("alone/binpick-full"));
+  EXPECT_EQ(sh("alone/binpick-full " + trial + " --video nothing.mp4 --out t2 -q"), 2);
+  EXPECT_NE(err().find("nothing.mp4: cannot write videos: libbinpick_video.so is neither beside"),
+            std::string::npos)
+      << err();
+  EXPECT_FALSE(fs::exists(path("nothing.mp4")));
+}
+
 }  // namespace
