@@ -163,7 +163,11 @@ Sweep open_sweep(const std::string& dir) {
   if (!fs::is_regular_file(file))
     throw io::InputError(file.string(), "no such file: not a sweep's folder (binpick sweep, reproduce and trial "
                                         "write one)");
-  Sweep s = sweep_from_json(parse_json(file), file.string());
+  return sweep_from_json(parse_json(file), file.string());
+}
+
+Sweep resume_sweep(const std::string& dir) {
+  Sweep s = open_sweep(dir);
   make_directory(runs_dir(dir));
   make_directory(fs::path(dir) / "pictures");
   return s;

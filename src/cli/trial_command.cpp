@@ -488,7 +488,7 @@ int run_new(const bench::Sweep& sweep, const TrialOptions& o, const std::string&
 
 // --resume DIR: the plan in DIR/sweep.json, the runs not yet finished.
 int run_resume(const TrialOptions& o, const std::string& who) {
-  const bench::Sweep sweep = bench::open_sweep(o.resume);
+  const bench::Sweep sweep = bench::resume_sweep(o.resume);
   if (sweep.git_commit != kGitCommit || sweep.version != kVersion)
     throw io::InputError((fs::path(o.resume) / "sweep.json").string(),
                          "started by binpick " + sweep.version + " (commit " + sweep.git_commit + "); this is " +

@@ -66,6 +66,9 @@ Shard parse_shard(const std::string& text);
 void start_sweep(const std::string& dir, const Sweep& sweep);
 /// DIR/sweep.json. Throws io::InputError naming it.
 Sweep open_sweep(const std::string& dir);
+/// open_sweep, and DIR/runs and DIR/pictures made where missing, to go on
+/// with it (what open_sweep alone, for reports, leaves untouched).
+Sweep resume_sweep(const std::string& dir);
 /// The finished runs in DIR/runs by ID; temporary files a kill left behind
 /// are removed. Throws io::InputError naming a file that is not a record.
 std::map<std::string, trial::RunRecord> finished_runs(const std::string& dir);
