@@ -4,6 +4,7 @@ project(binpick VERSION 0.1.0 DESCRIPTION "Physics-simulated bin-picking benchma
 option(BINPICK_BUILD_TESTS "Build the test suite" ON)
 option(BINPICK_BUILD_BENCHMARKS "Build the Google Benchmark targets" OFF)
 option(BINPICK_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(BINPICK_FUZZ "Build the libFuzzer targets (clang; everything built with ASan + UBSan)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -17,6 +18,17 @@ include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+
+if(BINPICK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BINPICK_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Every translation unit instrumented for coverage and checked by the
+  # sanitizers; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=address,undefined -fsanitize=fuzzer-no-link -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Warnings for every binpick target, errors only when asked.
 add_library(binpick_warnings INTERFACE)
@@ -46,6 +58,10 @@ endif()
 
 if(BINPICK_BUILD_BENCHMARKS)
   add_subdirectory(tests/benchmarks)
+endif()
+
+if(BINPICK_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # install(EXPORT): find_package(binpick) then link binpick::core.

@@ -190,7 +190,15 @@ std::string Reader::rest() { return text(remaining()); }
 
 Value Reader::value(ValueType type) {
   switch (type) {
-    case ValueType::kBool: return u8() != 0;
+    case ValueType::kBool: {
+      // The controller sends 0 or 1; anything else is a corrupt stream.
+      const std::size_t at = at_;
+      const std::uint8_t b = u8();
+      if (b > 1)
+        throw RtdeError("rtde: " + what_ + ": a BOOL of " + std::to_string(b) + " at byte " + std::to_string(at) +
+                        ", not 0 or 1");
+      return b == 1;
+    }
     case ValueType::kUint8: return u8();
     case ValueType::kUint32: return u32();
     case ValueType::kUint64: return u64();

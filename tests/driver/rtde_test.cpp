@@ -181,6 +181,18 @@ TEST(RtdeCodec, AMisSizedPackageIsAnErrorSayingExpectedAndGot) {
   EXPECT_THROW(rtde::encode_data(recipe, values), std::invalid_argument);
 }
 
+// Found by fuzz_rtde (tests/fuzz/regressions/rtde/bool_of_4): a BOOL byte of 4
+// was taken for true, so the package did not encode back to its bytes.
+TEST(RtdeCodec, ABoolOtherThanZeroOrOneIsACorruptPackage) {
+  rtde::Recipe recipe;
+  recipe.id = 1;
+  recipe.names = {"a", "b"};
+  recipe.types = {ValueType::kBool, ValueType::kUint8};
+  EXPECT_EQ(rtde::decode_data(recipe, Bytes{1, 1, 0x40}), (std::vector<Value>{true, std::uint8_t{0x40}}));
+  const std::string what = WHAT_OF(RtdeError, rtde::decode_data(recipe, Bytes{1, 4, 0x40}));
+  EXPECT_TRUE(contains(what, "a BOOL of 4 at byte 1, not 0 or 1")) << what;
+}
+
 TEST(RtdeCodec, SplittingABufferLeavesAPartialMessage) {
   Bytes buffer = rtde::encode_message(MessageType::kStart, {1});
   const Bytes second = rtde::encode_message(MessageType::kTextMessage, {1, 'a', 1, 'b', 3});

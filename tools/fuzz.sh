@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# Fuzzing the parsers of outside bytes (libFuzzer, ASan + UBSan; issue 13).
+#
+#   tools/fuzz.sh TARGET SECONDS   a long run of one target (fuzz_rtde, fuzz_urscript,
+#                                  fuzz_depth_stream, fuzz_cell_file)
+#   tools/fuzz.sh --ci [SECONDS]   every target: its regression inputs once, then
+#                                  SECONDS (default 10) of fuzzing each; what .ci/run does
+#
+# Builds build-fuzz/ with clang++-14 first (-DBINPICK_FUZZ=ON). Each target
+# starts from tests/fuzz/corpus/TARGET and tests/fuzz/regressions/TARGET and
+# keeps what it finds in build-fuzz/corpus/TARGET (the checked-in corpus is
+# never written). A crash, leak, undefined behaviour or timeout leaves its
+# input in build-fuzz/artifacts/TARGET/ and exits non-zero; make it a
+# regression input (tests/fuzz/regressions/TARGET/<what>) and a unit test.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; }
+targets=(fuzz_rtde fuzz_urscript fuzz_depth_stream fuzz_cell_file)
+
+ci=0
+if [ "${1:-}" = "--ci" ]; then
+  ci=1
+  seconds=${2:-10}
+  run=("${targets[@]}")
+elif [ $# -eq 2 ]; then
+  run=("$1")
+  seconds=$2
+  if ! printf '%s\n' "${targets[@]}" | grep -qx "$1"; then
+    echo "fuzz.sh: no target '$1' (one of: ${targets[*]})" >&2
+    exit 2
+  fi
+else
+  usage >&2
+  exit 2
+fi
+if ! [[ "$seconds" =~ ^[0-9]+$ ]] || [ "$seconds" -lt 1 ]; then
+  echo "fuzz.sh: SECONDS must be a whole number of seconds, 1 or more, got '$seconds'" >&2
+  exit 2
+fi
+if ! command -v clang++-14 >/dev/null; then
+  echo "fuzz.sh: clang++-14 is missing (./tools/install_deps.sh installs it)" >&2
+  exit 2
+fi
+
+cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DBINPICK_FUZZ=ON -DBINPICK_BUILD_TESTS=OFF >/dev/null
+cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target "${run[@]}" >/dev/null
+
+status=0
+for t in "${run[@]}"; do
+  name=${t#fuzz_}
+  bin=build-fuzz/tests/fuzz/$t
+  corpus=build-fuzz/corpus/$name
+  artifacts=build-fuzz/artifacts/$name/
+  mkdir -p "$corpus" "$artifacts"
+  seeds=(tests/fuzz/corpus/"$name")
+  [ -d tests/fuzz/regressions/"$name" ] && seeds+=(tests/fuzz/regressions/"$name")
+  if [ $ci -eq 1 ] && [ -d tests/fuzz/regressions/"$name" ]; then
+    # Every regression input once, as a plain run of the target.
+    if ! "$bin" -runs=1 tests/fuzz/regressions/"$name"/* >"$artifacts/regressions.log" 2>&1; then
+      echo "fuzz.sh: $t fails on a regression input (build-fuzz/artifacts/$name/regressions.log)" >&2
+      status=1
+      continue
+    fi
+  fi
+  log=build-fuzz/artifacts/$name/fuzz.log
+  if "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+      -artifact_prefix="$artifacts" "$corpus" "${seeds[@]}" >"$log" 2>&1; then
+    runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
+    echo "fuzz.sh: $t: $runs executions in ${seconds} s, nothing found (corpus $(ls "$corpus" | wc -l) inputs)"
+  else
+    echo "fuzz.sh: $t FOUND something: $(grep -m1 -E 'ERROR|runtime error|Test unit written' "$log" || true)" >&2
+    echo "fuzz.sh:   the input and the log are in build-fuzz/artifacts/$name/" >&2
+    status=1
+  fi
+done
+exit $status
