@@ -204,7 +204,7 @@ int run(const RunOptions& o, const std::string& command) {
   box.workspace = ws;
   box.height_m = cell.task_space.height_m;
   SafeArm arm(*inner_arm, box, faults, log, on_fault);
-  SafeGripper gripper(*inner_gripper, arm, faults, log, gripper_check);
+  SafeGripper gripper(*inner_gripper, arm, faults, gripper_check);
   RealReferee::Ask ask;
   if (o.execute && !o.unattended) ask = terminal_prompt(std::cin, std::cerr);
   RealReferee referee(names, gripper, arm, faults, log, ask, clock);

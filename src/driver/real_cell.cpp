@@ -189,9 +189,9 @@ Eigen::Isometry3d SafeArm::tcp() const {
 
 // --- SafeGripper ---
 
-SafeGripper::SafeGripper(trial::Gripper& inner, const SafeArm& arm, FaultLatch& faults, CommandLog& log,
+SafeGripper::SafeGripper(trial::Gripper& inner, const SafeArm& arm, FaultLatch& faults,
                          std::function<std::string()> check)
-    : inner_(inner), arm_(arm), faults_(faults), log_(log), check_(std::move(check)) {}
+    : inner_(inner), arm_(arm), faults_(faults), check_(std::move(check)) {}
 
 template <class Call>
 void SafeGripper::guarded(const char* what, Call call) {

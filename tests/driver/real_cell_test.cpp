@@ -106,7 +106,7 @@ TEST(SafeArm, AnErrorFromTheArmIsLatchedOnceAndTheRefereeReportsIt) {
   CommandLog log;
   int stops = 0;
   SafeArm arm(inner, bin_box(), faults, log, [&] { ++stops; throw std::runtime_error("the stop failed too"); });
-  SafeGripper gripper(fingers, arm, faults, log);
+  SafeGripper gripper(fingers, arm, faults);
   RealReferee referee({"a"}, gripper, arm, faults, log, {}, [] { return 1.0; });
   inner.fail = true;
   EXPECT_EQ(arm.move_to(at(0.45, 0, 0.1)), trial::MotionStatus::kUnreachable);
@@ -125,7 +125,7 @@ TEST(SafeGripper, AFaultedGripperStopsTheRunNamingItsStatus) {
   CommandLog log;
   SafeArm arm(inner, bin_box(), faults, log);
   std::string status;
-  SafeGripper gripper(fingers, arm, faults, log, [&] { return status; });
+  SafeGripper gripper(fingers, arm, faults, [&] { return status; });
   gripper.close(60);
   EXPECT_FALSE(faults.raised());
   status = "the gripper is not active any more (STA 0, FLT 14)";

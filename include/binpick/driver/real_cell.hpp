@@ -111,8 +111,8 @@ class SafeGripper final : public trial::Gripper {
  public:
   /// `check` (optional) runs after each motion: a non-empty text is a fault
   /// (e.g. the 2F-85 out of activation, or a fault code). On a fault,
-  /// `arm.fault()` stops the arm too.
-  SafeGripper(trial::Gripper& inner, const SafeArm& arm, FaultLatch& faults, CommandLog& log,
+  /// `arm.fault()` stops the arm too and writes the fault to the arm's log.
+  SafeGripper(trial::Gripper& inner, const SafeArm& arm, FaultLatch& faults,
               std::function<std::string()> check = {});
   void open(double opening_m) override;
   void close(double force_n) override;
@@ -126,7 +126,6 @@ class SafeGripper final : public trial::Gripper {
   trial::Gripper& inner_;
   const SafeArm& arm_;
   FaultLatch& faults_;
-  CommandLog& log_;
   std::function<std::string()> check_;
 };
 
