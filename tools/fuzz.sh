@@ -2,21 +2,24 @@
 # Fuzzing the parsers of outside bytes (libFuzzer, ASan + UBSan; issue 13).
 #
 #   tools/fuzz.sh TARGET SECONDS   a long run of one target (fuzz_rtde, fuzz_urscript,
-#                                  fuzz_depth_stream, fuzz_cell_file)
+#                                  fuzz_depth_stream, fuzz_cell_file, fuzz_depth_file,
+#                                  fuzz_camera_yaml, fuzz_plan_config)
 #   tools/fuzz.sh --ci [SECONDS]   every target: its regression inputs once, then
 #                                  SECONDS (default 10) of fuzzing each; what .ci/run does
 #
-# Builds build-fuzz/ with clang++-14 first (-DBINPICK_FUZZ=ON). Each target
-# starts from tests/fuzz/corpus/TARGET and tests/fuzz/regressions/TARGET and
-# keeps what it finds in build-fuzz/corpus/TARGET (the checked-in corpus is
-# never written). A crash, leak, undefined behaviour or timeout leaves its
-# input in build-fuzz/artifacts/TARGET/ and exits non-zero; make it a
-# regression input (tests/fuzz/regressions/TARGET/<what>) and a unit test.
+# Builds build-fuzz/ with clang++-14 first (-DBINPICK_FUZZ=ON). Target fuzz_NAME
+# starts from tests/fuzz/corpus/NAME and tests/fuzz/regressions/NAME (with
+# tests/fuzz/NAME.dict as its dictionary where there is one) and
+# keeps what it finds in build-fuzz/corpus/NAME (the checked-in corpus is
+# never written). A crash, leak, undefined behaviour, timeout or oversized
+# allocation leaves its input in build-fuzz/artifacts/NAME/ and exits
+# non-zero; make it a regression input (tests/fuzz/regressions/NAME/<what>)
+# and a unit test.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; }
-targets=(fuzz_rtde fuzz_urscript fuzz_depth_stream fuzz_cell_file)
+usage() { sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; }
+targets=(fuzz_rtde fuzz_urscript fuzz_depth_stream fuzz_cell_file fuzz_depth_file fuzz_camera_yaml fuzz_plan_config)
 
 ci=0
 if [ "${1:-}" = "--ci" ]; then
@@ -65,7 +68,9 @@ for t in "${run[@]}"; do
     fi
   fi
   log=build-fuzz/artifacts/$name/fuzz.log
-  if "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  dict=()
+  [ -f tests/fuzz/"$name".dict ] && dict=(-dict=tests/fuzz/"$name".dict)
+  if "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 "${dict[@]}" \
       -artifact_prefix="$artifacts" "$corpus" "${seeds[@]}" >"$log" 2>&1; then
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
     echo "fuzz.sh: $t: $runs executions in ${seconds} s, nothing found (corpus $(ls "$corpus" | wc -l) inputs)"

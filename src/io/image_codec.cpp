@@ -17,6 +17,14 @@ namespace {
 
 using Bytes = std::vector<std::uint8_t>;
 
+// "" for a size binpick decodes, else why not (before any pixel is allocated).
+std::string too_large(long long width, long long height) {
+  if (width <= kMaxImageSide_px && height <= kMaxImageSide_px && width * height <= kMaxImagePixels) return "";
+  return std::to_string(width) + " x " + std::to_string(height) + " px is over the " +
+         std::to_string(kMaxImageSide_px) + " px a side and " + std::to_string(kMaxImagePixels) +
+         " px in all that binpick reads";
+}
+
 // ---- PNG ---------------------------------------------------------------
 
 struct PngRead {
@@ -41,8 +49,13 @@ void png_on_error(png_structp png, png_const_charp message) {
 void png_on_warning(png_structp, png_const_charp) {}
 
 // The libpng calls of decode_png, apart so that no C++ object with a
-// destructor lives in the frame that longjmp leaves.
-bool png_decode(png_structp png, png_infop info, cv::Mat* out) {
+// destructor lives in a frame that longjmp leaves: the header (and the
+// transforms) first, then the pixels into rows the caller owns.
+struct PngLayout {
+  int width = 0, height = 0, channels = 0, depth = CV_8U;
+};
+
+bool png_decode_header(png_structp png, png_infop info, PngLayout* layout) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_read_info(png, info);
   const int colour = png_get_color_type(png, info);
@@ -53,14 +66,16 @@ bool png_decode(png_structp png, png_infop info, cv::Mat* out) {
   if (bits == 16) png_set_swap(png);  // PNG is big-endian
   png_set_bgr(png);
   png_read_update_info(png, info);
-  const int channels = png_get_channels(png, info);
-  const int depth = png_get_bit_depth(png, info) == 16 ? CV_16U : CV_8U;
-  const auto width = static_cast<int>(png_get_image_width(png, info));
-  const auto height = static_cast<int>(png_get_image_height(png, info));
-  out->create(height, width, CV_MAKETYPE(depth, channels));
-  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
-  for (int r = 0; r < height; ++r) rows[static_cast<std::size_t>(r)] = out->ptr(r);
-  png_read_image(png, rows.data());
+  layout->channels = png_get_channels(png, info);
+  layout->depth = png_get_bit_depth(png, info) == 16 ? CV_16U : CV_8U;
+  layout->width = static_cast<int>(png_get_image_width(png, info));
+  layout->height = static_cast<int>(png_get_image_height(png, info));
+  return true;
+}
+
+bool png_decode_pixels(png_structp png, png_bytepp rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_image(png, rows);
   png_read_end(png, nullptr);
   return true;
 }
@@ -137,10 +152,18 @@ cv::Mat decode_png(const std::string& path, const Bytes& bytes) {
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) throw std::runtime_error("libpng: out of memory");
   png_set_read_fn(png, &reader, png_read_bytes);
-  cv::Mat image;
-  const bool ok = png_decode(png, info, &image);
+  const auto fail = [&](const std::string& why) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return InputError(path, "cannot decode PNG: " + why);
+  };
+  PngLayout layout;
+  if (!png_decode_header(png, info, &layout)) throw fail("corrupt or truncated image (" + reader.error + ")");
+  if (const std::string big = too_large(layout.width, layout.height); !big.empty()) throw fail(big);
+  cv::Mat image(layout.height, layout.width, CV_MAKETYPE(layout.depth, layout.channels));
+  std::vector<png_bytep> rows(static_cast<std::size_t>(layout.height));
+  for (int r = 0; r < layout.height; ++r) rows[static_cast<std::size_t>(r)] = image.ptr(r);
+  if (!png_decode_pixels(png, rows.data())) throw fail("corrupt or truncated image (" + reader.error + ")");
   png_destroy_read_struct(&png, &info, nullptr);
-  if (!ok) throw InputError(path, "cannot decode PNG: corrupt or truncated image (" + reader.error + ")");
   return image;
 }
 
@@ -172,10 +195,13 @@ cv::Mat decode_tiff(const std::string& path, const Bytes& bytes) {
   if (bits == 32 && format == SAMPLEFORMAT_IEEEFP) depth = CV_32F;
   if (bits == 32 && format == SAMPLEFORMAT_INT) depth = CV_32S;
   if (bits == 64 && format == SAMPLEFORMAT_IEEEFP) depth = CV_64F;
-  if (depth < 0 || samples < 1 || samples > 4 || planar != PLANARCONFIG_CONTIG || width == 0 || height == 0 ||
-      width > 65535 || height > 65535)
+  if (depth < 0 || samples < 1 || samples > 4 || planar != PLANARCONFIG_CONTIG || width == 0 || height == 0)
     throw fail(std::to_string(bits) + "-bit samples of format " + std::to_string(format) + ", " +
                std::to_string(samples) + " per pixel: not a layout binpick reads");
+  if (const std::string big = too_large(width, height); !big.empty()) {
+    tiff_error.clear();
+    throw fail(big);
+  }
   cv::Mat image(static_cast<int>(height), static_cast<int>(width), CV_MAKETYPE(depth, samples));
   const tsize_t line = TIFFScanlineSize(tiff);
   if (line != static_cast<tsize_t>(image.cols * image.elemSize())) throw fail("unexpected scanline size");

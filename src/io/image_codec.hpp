@@ -12,6 +12,12 @@
 
 namespace binpick::io::detail {
 
+/// The largest image decoded: 16384 px a side and 2^26 px (8192 x 8192) in
+/// all. A header that claims more is refused before pixel memory is
+/// allocated (a 100-byte PNG can claim a 16 GB image).
+constexpr int kMaxImageSide_px = 16384;
+constexpr long long kMaxImagePixels = 1LL << 26;
+
 /// A PNG as OpenCV's imdecode(IMREAD_UNCHANGED) gives it: 8- or 16-bit,
 /// 1 (grey), 2 (grey and alpha), 3 (BGR; palettes too) or 4 (BGRA)
 /// channels. Throws InputError(path, "cannot decode PNG: ...").

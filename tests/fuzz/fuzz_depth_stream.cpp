@@ -1,12 +1,12 @@
 // libFuzzer target: the depth stream's text lines and frame bytes as the
 // driver reads them from the depth server. The first line is taken for a
 // greeting and a frame header; the rest for the frame's bytes at the
-// header's size. What parses must format back to a line that parses the
-// same.
+// header's size. A refusal is std::invalid_argument (documented); what
+// parses must format back to a line that parses the same.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
-#include <exception>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const ds::Greeting g = ds::parse_greeting(line);
     (void)ds::format_greeting(g.width, g.height);
-  } catch (const std::exception&) {
+  } catch (const std::invalid_argument&) {
   }
   try {
     const ds::FrameHeader h = ds::parse_frame_header(line);
@@ -30,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (again.sequence != h.sequence || again.width != h.width || again.height != h.height || again.bytes != h.bytes)
       std::abort();
     if (rest.size() == h.bytes) (void)ds::decode_millimetres(rest.data(), rest.size(), h.width, h.height);
-  } catch (const std::exception&) {
+  } catch (const std::invalid_argument&) {
   }
   return 0;
 }

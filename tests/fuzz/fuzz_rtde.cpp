@@ -2,12 +2,12 @@
 // bytes. The input is a byte stream: it is split into messages, and each
 // message's payload is decoded as what the client would take it for (a
 // data package against a recipe chosen by the first byte of the input, a
-// text message). Refusals are exceptions derived from std::exception; what
-// decodes must encode back to the same payload.
+// text message). A refusal is an RtdeError, as the client expects; any other
+// exception escapes and is a finding. What decodes must encode back to the
+// same payload.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
-#include <exception>
 
 #include "binpick/driver/rtde.hpp"
 
@@ -37,19 +37,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<rtde::Message> messages;
   try {
     messages = rtde::split_messages(buffer);
-  } catch (const std::exception&) {
+  } catch (const binpick::driver::RtdeError&) {
     return 0;  // a header with a size under 3: refused, as it must be
   }
   for (const rtde::Message& m : messages) {
     try {
       const std::vector<rtde::Value> values = rtde::decode_data(recipe, m.payload);
       if (rtde::encode_data(recipe, values) != m.payload) std::abort();
-    } catch (const std::exception&) {
+    } catch (const binpick::driver::RtdeError&) {
     }
     try {
       const rtde::TextMessage text = rtde::decode_text_message(m.payload);
       (void)text.is_error();
-    } catch (const std::exception&) {
+    } catch (const binpick::driver::RtdeError&) {
     }
   }
   return 0;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -205,6 +206,69 @@ TEST(DepthIo, NpyVersion2AndDoubleQuotedHeaderAreRead) {
   ASSERT_EQ(read.size(), cv::Size(2, 1));
   EXPECT_EQ(read(0, 0), 1.5f);
   EXPECT_EQ(read(0, 1), 2.5f);
+}
+
+std::uint32_t crc32(const std::uint8_t* p, std::size_t n) {
+  std::uint32_t c = 0xffffffffu;
+  for (std::size_t i = 0; i < n; ++i) {
+    c ^= p[i];
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+  }
+  return ~c;
+}
+
+void put_be32(Bytes& b, std::size_t at, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) b[at + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(v >> (24 - 8 * i));
+}
+
+/// A little-endian TIFF of one strip of 32-bit float samples whose header
+/// says width x height, with `data` as its pixels.
+Bytes float_tiff(std::uint32_t width, std::uint32_t height, const Bytes& data) {
+  const std::vector<std::array<std::uint32_t, 4>> entries = {
+      {256, 4, 1, width}, {257, 4, 1, height}, {258, 3, 1, 32},  {259, 3, 1, 1},
+      {262, 3, 1, 1},     {273, 4, 1, 0},      {277, 3, 1, 1},   {278, 4, 1, height},
+      {279, 4, 1, static_cast<std::uint32_t>(data.size())},     {339, 3, 1, 3}};
+  Bytes out = {'I', 'I', 42, 0, 8, 0, 0, 0};
+  auto le = [&](std::uint32_t v, int n) {
+    for (int i = 0; i < n; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+  };
+  const auto data_at = static_cast<std::uint32_t>(8 + 2 + 12 * entries.size() + 4);
+  le(static_cast<std::uint32_t>(entries.size()), 2);
+  for (const auto& e : entries) {
+    le(e[0], 2);
+    le(e[1], 2);
+    le(e[2], 4);
+    le(e[0] == 273 ? data_at : e[3], 4);
+  }
+  le(0, 4);
+  out.insert(out.end(), data.begin(), data.end());
+  return out;
+}
+
+// Found by fuzz_depth_file: a 100-byte file can claim a 16 GB image; the
+// size is refused from the header, before pixel memory is allocated.
+TEST(DepthIo, AHeaderClaimingAHugeImageIsRefusedBeforeItsPixelsAreAllocated) {
+  TempDir dir;
+  Bytes png = encode(".png", cv::Mat1w(3, 4, std::uint16_t{1000}));
+  ASSERT_EQ(std::string(png.begin() + 12, png.begin() + 16), "IHDR");
+  put_be32(png, 16, 60000);  // width
+  put_be32(png, 20, 60000);  // height
+  put_be32(png, 29, crc32(png.data() + 12, 17));
+  const std::string big_png = dir.write("big.png", png);
+  expect_input_error([&] { read_depth(big_png); }, big_png, "60000 x 60000 px is over the 16384 px a side");
+  const std::string wide_png = dir.write("wide.png", [&] {
+    Bytes b = png;
+    put_be32(b, 16, 10000);
+    put_be32(b, 20, 10000);  // under 16384 a side, over 2^26 px in all
+    put_be32(b, 29, crc32(b.data() + 12, 17));
+    return b;
+  }());
+  expect_input_error([&] { read_depth(wide_png); }, wide_png, "10000 x 10000 px is over");
+  const std::string big_tiff = dir.write("big.tiff", float_tiff(40000, 40000, float_data({0.5f, 0.6f})));
+  expect_input_error([&] { read_depth(big_tiff); }, big_tiff, "40000 x 40000 px is over");
+  // The same files at their true size still read.
+  const std::string small_tiff = dir.write("small.tiff", float_tiff(2, 1, float_data({0.5f, 0.6f})));
+  EXPECT_EQ(read_depth(small_tiff).cols, 2);
 }
 
 TEST(DepthIo, MissingFileAndUnknownExtension) {
