@@ -1,8 +1,11 @@
 #include "binpick/driver/urscript.hpp"
 
+#include <cerrno>
 #include <charconv>
-#include <regex>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <regex>
 #include <stdexcept>
 #include <system_error>
 
@@ -170,15 +173,32 @@ namespace {
 
 const char* const kNumber = R"(\s*(-?[0-9]+(?:\.[0-9]*)?(?:[eE][-+]?[0-9]+)?)\s*)";
 
-double to_double(const std::string& text) { return std::stod(text); }
+// The numbers the patterns matched, refused as a script is when they do not
+// fit (std::stod and std::stoi throw std::out_of_range for "1e999").
+double to_double(const std::string& text) {
+  errno = 0;
+  const double v = std::strtod(text.c_str(), nullptr);
+  if (errno == ERANGE || !std::isfinite(v)) throw std::invalid_argument("urscript: number out of range: " + text);
+  return v;
+}
+
+int to_int(const std::string& text) {
+  errno = 0;
+  const long v = std::strtol(text.c_str(), nullptr, 10);
+  if (errno == ERANGE || v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    throw std::invalid_argument("urscript: number out of range: " + text);
+  return static_cast<int>(v);
+}
 
 template <std::size_t N>
 bool parse_list(const std::string& text, std::array<double, N>& out) {
-  std::string pattern = R"(^\[)";
-  for (std::size_t i = 0; i < N; ++i) pattern += std::string(i ? "," : "") + kNumber;
-  pattern += R"(\]$)";
+  static const std::regex list = [] {
+    std::string pattern = R"(^\[)";
+    for (std::size_t i = 0; i < N; ++i) pattern += std::string(i ? "," : "") + kNumber;
+    return std::regex(pattern + R"(\]$)");
+  }();
   std::smatch m;
-  if (!std::regex_match(text, m, std::regex(pattern))) return false;
+  if (!std::regex_match(text, m, list)) return false;
   for (std::size_t i = 0; i < N; ++i) out[i] = to_double(m[static_cast<int>(i) + 1]);
   return true;
 }
@@ -229,7 +249,8 @@ Script parse_script(const std::string& text) {
   if (lines.empty()) throw std::invalid_argument("urscript: an empty script");
   Script out;
   std::smatch m;
-  if (std::regex_match(lines.front(), m, std::regex(R"(^def\s+([A-Za-z_][A-Za-z0-9_]*)\(\)\s*:$)"))) {
+  static const std::regex def(R"(^def\s+([A-Za-z_][A-Za-z0-9_]*)\(\)\s*:$)");
+  if (std::regex_match(lines.front(), m, def)) {
     if (lines.size() < 2 || lines.back() != "end")
       throw std::invalid_argument("urscript: program '" + std::string(m[1]) + "' does not end with \"end\"");
     out.name = m[1];
@@ -243,27 +264,36 @@ Script parse_script(const std::string& text) {
   // A guarded descent, as guarded_descent() writes it.
   GuardedDescent& g = out.descent;
   bool seen[8] = {};
-  auto find = [&](const std::string& pattern, int part, auto&& take) {
-    const std::regex re(pattern);
+  // The eight lines a guarded descent is known by (built once: a std::regex
+  // takes longer to build than to match).
+  static const std::string n = kNumber;
+  static const std::regex kLines[8] = {
+      std::regex(R"(^write_output_integer_register\(([0-9]+), 1\)$)"),
+      std::regex(R"(^target = p\[)" + n + "," + n + "," + n + R"(,\s*0,\s*0,\s*0\]$)"),
+      std::regex(R"(^if contact_force >)" + n + ":$"),
+      std::regex(R"(^elif d <)" + n + ":$"),
+      std::regex(R"(^elif steps >= ([0-9]+):$)"),
+      std::regex(R"(^v =)" + n + "$"),
+      std::regex(R"(^stopl\()" + n + R"(\)$)"),
+      std::regex(R"(^write_output_float_register\(([0-9]+), contact_force\)$)")};
+  auto find = [&](int part, auto&& take) {
     for (const auto& line : lines)
-      if (std::regex_match(line, m, re)) {
+      if (std::regex_match(line, m, kLines[part])) {
         take(m);
         seen[part] = true;
         return;
       }
   };
-  const std::string n = kNumber;
-  find(R"(^write_output_integer_register\(([0-9]+), 1\)$)", 0, [&](const std::smatch& x) { g.status_register = std::stoi(x[1]); });
-  find(R"(^target = p\[)" + n + "," + n + "," + n + R"(,\s*0,\s*0,\s*0\]$)", 1, [&](const std::smatch& x) {
+  find(0, [&](const std::smatch& x) { g.status_register = to_int(x[1]); });
+  find(1, [&](const std::smatch& x) {
     for (int i = 0; i < 3; ++i) g.target_m[static_cast<std::size_t>(i)] = to_double(x[i + 1]);
   });
-  find(R"(^if contact_force >)" + n + ":$", 2, [&](const std::smatch& x) { g.force_limit_n = to_double(x[1]); });
-  find(R"(^elif d <)" + n + ":$", 3, [&](const std::smatch& x) { g.tolerance_m = to_double(x[1]); });
-  find(R"(^elif steps >= ([0-9]+):$)", 4, [&](const std::smatch& x) { g.timeout_s = static_cast<double>(std::stol(x[1])) * kCycle_s; });
-  find(R"(^v =)" + n + "$", 5, [&](const std::smatch& x) { g.speed_m_s = to_double(x[1]); });
-  find(R"(^stopl\()" + n + R"(\)$)", 6, [&](const std::smatch& x) { g.accel_m_s2 = to_double(x[1]); });
-  find(R"(^write_output_float_register\(([0-9]+), contact_force\)$)", 7,
-       [&](const std::smatch& x) { g.force_register = std::stoi(x[1]); });
+  find(2, [&](const std::smatch& x) { g.force_limit_n = to_double(x[1]); });
+  find(3, [&](const std::smatch& x) { g.tolerance_m = to_double(x[1]); });
+  find(4, [&](const std::smatch& x) { g.timeout_s = static_cast<double>(to_int(x[1])) * kCycle_s; });
+  find(5, [&](const std::smatch& x) { g.speed_m_s = to_double(x[1]); });
+  find(6, [&](const std::smatch& x) { g.accel_m_s2 = to_double(x[1]); });
+  find(7, [&](const std::smatch& x) { g.force_register = to_int(x[1]); });
   static const char* const kParts[8] = {"the status register's start", "the target", "the force limit",
                                         "the tolerance", "the step limit", "the speed", "the stop",
                                         "the force register"};

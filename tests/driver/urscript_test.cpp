@@ -316,6 +316,14 @@ TEST(UrScript, ParseRefusesWhatItDoesNotKnowSayingWhat) {
   std::string text = guarded_descent(g);
   text.replace(text.find("stopl("), 5, "stopj");
   EXPECT_NE(message(text).find("the stop of a guarded descent is missing"), std::string::npos) << message(text);
+  // Found by fuzzing (tests/fuzz/regressions/urscript/): numbers that do not
+  // fit were std::out_of_range from std::stod and std::stoi, which the
+  // virtual cell, catching std::invalid_argument, did not catch.
+  EXPECT_NE(message("stopj(1e999)\n").find("number out of range: 1e999"), std::string::npos) << message("stopj(1e999)\n");
+  EXPECT_NE(message("movej([0, 0, 0, 0, 0, 1e400], a=1, v=1)\n").find("out of range"), std::string::npos);
+  text = guarded_descent(g);
+  text.replace(text.find("write_output_integer_register(") + 30, 1, "99999999999");
+  EXPECT_NE(message(text).find("number out of range: 99999999999"), std::string::npos) << message(text);
 }
 
 }  // namespace
