@@ -164,11 +164,16 @@ TEST(VirtualCellPhysics, ScriptsItDoesNotKnowAreRefusedAndLogged) {
   driver::urscript::ScriptSender script = driver::urscript::ScriptSender::connect("127.0.0.1", vc.ports().script);
   script.send("set_digital_out(1, True)\n");
   script.send("def p():\n  textmsg(\"hello\")\nend\n");
-  for (int i = 0; i < 100 && vc.events().size() < 2; ++i) std::this_thread::sleep_for(20ms);
-  ASSERT_EQ(vc.scripts().size(), 2u);
+  // A number that does not fit (std::out_of_range from std::stod once
+  // escaped the refusal and ended the process), then the cell still listens.
+  script.send("stopj(1e999)\n");
+  script.send("stopj(2.0)\n");
+  for (int i = 0; i < 100 && vc.scripts().size() < 4; ++i) std::this_thread::sleep_for(20ms);
+  ASSERT_EQ(vc.scripts().size(), 4u);
   EXPECT_EQ(vc.scripts()[1], "def p():\n  textmsg(\"hello\")\nend\n");
   EXPECT_TRUE(contains(vc.events(), "refused a script: urscript: not understood: 'set_digital_out(1, True)'"));
   EXPECT_TRUE(contains(vc.events(), "refused a script: urscript: not understood: 'textmsg(\"hello\")'"));
+  EXPECT_TRUE(contains(vc.events(), "refused a script: urscript: number out of range: 1e999"));
 }
 
 TEST(VirtualCellPhysics, BadConfigurationsAreRefusedNamingTheField) {
