@@ -245,8 +245,9 @@ Bytes float_tiff(std::uint32_t width, std::uint32_t height, const Bytes& data) {
   return out;
 }
 
-// Found by fuzz_depth_file: a 100-byte file can claim a 16 GB image; the
-// size is refused from the header, before pixel memory is allocated.
+// A 100-byte file can claim a 16 GB image (seen while fixing the leak that
+// fuzz_depth_file found in the PNG decoder): the size is refused from the
+// header, before pixel memory is allocated.
 TEST(DepthIo, AHeaderClaimingAHugeImageIsRefusedBeforeItsPixelsAreAllocated) {
   TempDir dir;
   Bytes png = encode(".png", cv::Mat1w(3, 4, std::uint16_t{1000}));
