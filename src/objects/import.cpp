@@ -74,11 +74,18 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
       const aiVector3D p = world * m->mVertices[i];
       out.vertices.emplace_back(double(p.x), double(p.y), double(p.z));
     }
-    for (unsigned f = 0; f < m->mNumFaces; ++f) {
+    for (unsigned f = 0; f < m->mNumFaces && m->mFaces; ++f) {
+      // A polygon as a fan from its first corner (what aiProcess_Triangulate
+      // does for a convex one); points and lines are skipped, and so is a
+      // face naming a vertex the mesh does not have.
       const aiFace& face = m->mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      out.triangles.emplace_back(base + int(face.mIndices[0]), base + int(face.mIndices[1]),
-                                 base + int(face.mIndices[2]));
+      if (face.mNumIndices < 3 || !face.mIndices) continue;
+      bool inside = true;
+      for (unsigned i = 0; i < face.mNumIndices; ++i) inside = inside && face.mIndices[i] < m->mNumVertices;
+      if (!inside) continue;
+      for (unsigned i = 1; i + 1 < face.mNumIndices; ++i)
+        out.triangles.emplace_back(base + int(face.mIndices[0]), base + int(face.mIndices[i]),
+                                   base + int(face.mIndices[i + 1]));
     }
   }
   for (unsigned c = 0; c < node->mNumChildren; ++c) collect(scene, node->mChildren[c], world, out);
@@ -86,9 +93,13 @@ void collect(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent
 
 Mesh read_any(const std::string& path) {
   Assimp::Importer importer;
-  // Triangulate polygons; nothing else is changed (vertices are welded here,
-  // with a tolerance, after scaling).
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
+  // The file as it is: polygons are triangulated by collect(), vertices
+  // welded here with a tolerance after scaling. No assimp post-processing:
+  // Debian's assimp is built with its asserts on, and a malformed PLY (a
+  // misspelt property, found by fuzz_mesh_import) reached an ai_assert in
+  // aiProcess_Triangulate, which aborted the process; aiProcess_ValidateDataStructure
+  // did not catch it.
+  const aiScene* scene = importer.ReadFile(path, 0);
   if (!scene) fail(path, std::string("cannot read: ") + importer.GetErrorString());
   Mesh mesh;
   if (scene->mRootNode) collect(scene, scene->mRootNode, aiMatrix4x4(), mesh);

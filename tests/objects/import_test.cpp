@@ -279,6 +279,21 @@ TEST_F(Import, BadMeshesAreErrorsNamingTheFile) {
     return std::string("no error");
   };
   EXPECT_NE(error_of("empty.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n").find("empty mesh"), std::string::npos);
+  // Found by fuzz_mesh_import (tests/fuzz/regressions/mesh_import/): a PLY
+  // with a misspelt property reached an ai_assert in assimp's triangulation,
+  // which aborted the process; it is an error like any other bad mesh now.
+  EXPECT_NE(error_of("misspelt.ply",
+                     "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nprotert y float z\n"
+                     "element face 4\nproperty list uchar int vertex_indices\nend_header\n"
+                     "0 0 0\n0.03 0 0\n0 0.03 0\n0 0 0.03\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"),
+            "no error");
+  // Polygons are triangulated by binpick (a fan), no longer by assimp.
+  const bo::ImportResult quads = bo::import_mesh(write("quads.obj", "v 0 0 0\nv 0.04 0 0\nv 0.04 0.04 0\nv 0 0.04 0\n"
+                                                     "v 0 0 0.04\nv 0.04 0 0.04\nv 0.04 0.04 0.04\nv 0 0.04 0.04\n"
+                                                     "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n"),
+                                  {});
+  EXPECT_TRUE(quads.watertight);
+  EXPECT_NEAR(quads.mesh_volume_m3, 0.04 * 0.04 * 0.04, 1e-9);  // assimp keeps floats
   EXPECT_NE(error_of("flat.obj", "v 0 0 0\nv 0.01 0 0\nv 0.02 0 0\nf 1 2 3\n").find("degenerate"), std::string::npos);
   shapes::Mesh nan = shapes::box({0.05, 0.05, 0.05});
   nan.vertices[3].x() = std::nan("");

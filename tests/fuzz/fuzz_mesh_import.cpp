@@ -1,0 +1,40 @@
+// libFuzzer target: objects::import_mesh, a user's mesh tried before a real
+// run (assimp reads it; binpick cleans, measures and decomposes it with
+// HACD). The input's first byte picks .obj, .stl or .ply; the rest is the
+// file. Small budgets keep one execution short (HACD's time grows about
+// quadratically with its input). A refusal is objects::ImportError naming the
+// file; any other exception escapes and is a finding.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <fstream>
+#include <string>
+
+#include "binpick/objects/import.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  static const std::string dir = [] {
+    const std::string d = "/tmp/binpick-fuzz-mesh-" + std::to_string(::getpid());
+    ::mkdir(d.c_str(), 0700);
+    return d;
+  }();
+  static const char* kExtensions[] = {".obj", ".stl", ".ply"};
+  const std::string path = dir + "/mesh" + kExtensions[data[0] % 3];
+  {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
+  }
+  binpick::objects::ImportOptions options;
+  options.name = "fuzz";
+  options.max_visual_triangles = 2000;
+  options.max_hacd_triangles = 100;
+  options.max_parts = 4;
+  try {
+    (void)binpick::objects::import_mesh(path, options);
+  } catch (const binpick::objects::ImportError&) {
+  }
+  return 0;
+}
