@@ -24,7 +24,8 @@ targets=(fuzz_rtde fuzz_urscript fuzz_depth_stream fuzz_cell_file fuzz_depth_fil
 
 # fuzz_mesh_import runs in long runs only while an input of
 # tests/fuzz/open/mesh_import/ still takes over 10 s (HACD or assimp; open).
-ci_targets=(fuzz_rtde fuzz_urscript fuzz_depth_stream fuzz_cell_file fuzz_depth_file fuzz_camera_yaml fuzz_plan_config)
+ci_targets=()
+for t in "${targets[@]}"; do [ "$t" = fuzz_mesh_import ] || ci_targets+=("$t"); done
 
 ci=0
 if [ "${1:-}" = "--ci" ]; then

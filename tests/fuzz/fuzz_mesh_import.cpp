@@ -4,29 +4,17 @@
 // file. Small budgets keep one execution short (HACD's time grows about
 // quadratically with its input). A refusal is objects::ImportError naming the
 // file; any other exception escapes and is a finding.
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
-#include <fstream>
 #include <string>
 
 #include "binpick/objects/import.hpp"
+#include "scratch_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
-  static const std::string dir = [] {
-    const std::string d = "/tmp/binpick-fuzz-mesh-" + std::to_string(::getpid());
-    ::mkdir(d.c_str(), 0700);
-    return d;
-  }();
   static const char* kExtensions[] = {".obj", ".stl", ".ply"};
-  const std::string path = dir + "/mesh" + kExtensions[data[0] % 3];
-  {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
-  }
+  const std::string path = binpick::fuzz::scratch_file(std::string("mesh") + kExtensions[data[0] % 3], data + 1, size - 1);
   binpick::objects::ImportOptions options;
   options.name = "fuzz";
   options.max_visual_triangles = 2000;
