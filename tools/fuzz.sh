@@ -4,9 +4,8 @@
 #   tools/fuzz.sh TARGET SECONDS   a long run of one target (fuzz_rtde, fuzz_urscript,
 #                                  fuzz_depth_stream, fuzz_cell_file, fuzz_depth_file,
 #                                  fuzz_camera_yaml, fuzz_plan_config, fuzz_mesh_import)
-#   tools/fuzz.sh --ci [SECONDS]   every target but fuzz_mesh_import (below): its regression
-#                                  inputs once, then SECONDS (default 10) of fuzzing each;
-#                                  what .ci/run does
+#   tools/fuzz.sh --ci [SECONDS]   every target: its regression inputs once, then
+#                                  SECONDS (default 10) of fuzzing each; what .ci/run does
 #
 # Builds build-fuzz/ with clang++-14 first (-DBINPICK_FUZZ=ON). Target fuzz_NAME
 # starts from tests/fuzz/corpus/NAME and tests/fuzz/regressions/NAME (with
@@ -22,16 +21,11 @@ cd "$(dirname "$0")/.."
 usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
 targets=(fuzz_rtde fuzz_urscript fuzz_depth_stream fuzz_cell_file fuzz_depth_file fuzz_camera_yaml fuzz_plan_config fuzz_mesh_import)
 
-# fuzz_mesh_import runs in long runs only while an input of
-# tests/fuzz/open/mesh_import/ still takes over 10 s (HACD or assimp; open).
-ci_targets=()
-for t in "${targets[@]}"; do [ "$t" = fuzz_mesh_import ] || ci_targets+=("$t"); done
-
 ci=0
 if [ "${1:-}" = "--ci" ]; then
   ci=1
   seconds=${2:-10}
-  run=("${ci_targets[@]}")
+  run=("${targets[@]}")
 elif [ $# -eq 2 ]; then
   run=("$1")
   seconds=$2
@@ -54,9 +48,7 @@ fi
 
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DBINPICK_FUZZ=ON -DBINPICK_BUILD_TESTS=OFF >/dev/null
-build=("${run[@]}")
-[ $ci -eq 1 ] && build+=(fuzz_mesh_import)
-cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target "${build[@]}" >/dev/null
+cmake --build build-fuzz -j"$(nproc 2>/dev/null || echo 2)" --target "${run[@]}" >/dev/null
 
 # Leaks inside Debian's libraries (not binpick's) are listed, with why, here.
 export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
@@ -91,15 +83,4 @@ for t in "${run[@]}"; do
     status=1
   fi
 done
-if [ $ci -eq 1 ]; then
-  # Not fuzzed in CI (see ci_targets), but its regression inputs are replayed.
-  mkdir -p build-fuzz/artifacts/mesh_import
-  if build-fuzz/tests/fuzz/fuzz_mesh_import -runs=1 tests/fuzz/regressions/mesh_import/* \
-      >build-fuzz/artifacts/mesh_import/regressions.log 2>&1; then
-    echo "fuzz.sh: fuzz_mesh_import: its regression inputs pass (fuzzed in long runs only)"
-  else
-    echo "fuzz.sh: fuzz_mesh_import fails on a regression input (build-fuzz/artifacts/mesh_import/regressions.log)" >&2
-    status=1
-  fi
-fi
 exit $status

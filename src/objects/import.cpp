@@ -19,6 +19,8 @@
 #include <assimp/scene.h>
 #include <hacdHACD.h>
 
+#include "binpick/objects/ply_header.hpp"
+
 namespace binpick::objects {
 
 namespace fs = std::filesystem;
@@ -393,8 +395,22 @@ ImportResult import_mesh(const std::string& path, const ImportOptions& o) {
   if (!fs::exists(path, ec)) fail(path, "no such file");
   if (fs::is_directory(path, ec)) fail(path, "is a folder, not a mesh file");
   o.validate(path);
+  const std::uintmax_t file_bytes = fs::file_size(path, ec);
+  if (ec) fail(path, "cannot read its size: " + ec.message());
+  if (file_bytes > kMaxMeshFileBytes)
+    fail(path, fmt("%.0f MiB, over the %.0f MiB a mesh file may have (decimate it first)", double(file_bytes) / (1 << 20),
+                   double(kMaxMeshFileBytes) / (1 << 20)));
   ImportResult r;
   const std::string bytes = read_bytes(path);
+  // assimp reads any file starting with "ply" (any case) as a PLY, whatever
+  // its extension (fuzz_mesh_import found the loop below in a ".gltf").
+  if (lower(bytes.substr(0, 3)) == "ply") {
+    try {
+      (void)read_ply_header(bytes);
+    } catch (const std::invalid_argument& e) {
+      fail(path, e.what());
+    }
+  }
   Mesh raw = read_any(path);
   r.source_triangles = static_cast<int>(raw.triangles.size());
   if (raw.triangles.empty()) fail(path, "empty mesh: no triangles");

@@ -287,6 +287,19 @@ TEST_F(Import, BadMeshesAreErrorsNamingTheFile) {
                      "element face 4\nproperty list uchar int vertex_indices\nend_header\n"
                      "0 0 0\n0.03 0 0\n0 0.03 0\n0 0 0.03\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"),
             "no error");
+  // PLY headers are checked before assimp sees them (ply_header.hpp): assimp
+  // looped forever on one without end_header and allocated 4.8 GB for one
+  // claiming 400 million vertices (both found by fuzz_mesh_import).
+  EXPECT_NE(error_of("no_end.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n0\n")
+                .find("PLY header line 5: data before end_header"),
+            std::string::npos);
+  EXPECT_NE(error_of("huge.ply", "ply\nformat ascii 1.0\nelement vertex 400000000\nproperty float x\nend_header\n0\n")
+                .find("claims 400000000 entries"),
+            std::string::npos);
+  // Whatever the extension: assimp reads a file starting with "ply" as PLY.
+  EXPECT_NE(error_of("no_end.gltf", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n0\n")
+                .find("PLY header line 5: data before end_header"),
+            std::string::npos);
   // Polygons are triangulated by binpick (a fan), no longer by assimp.
   const bo::ImportResult quads = bo::import_mesh(write("quads.obj", "v 0 0 0\nv 0.04 0 0\nv 0.04 0.04 0\nv 0 0.04 0\n"
                                                      "v 0 0 0.04\nv 0.04 0 0.04\nv 0.04 0.04 0.04\nv 0 0.04 0.04\n"

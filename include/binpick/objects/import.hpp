@@ -4,6 +4,7 @@
 // catalogue entry into a user object folder.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -43,6 +44,9 @@ struct ImportOptions {
 /// Size limits of an importable object (largest extent) [m].
 constexpr double kMinObjectSize_m = 0.005;
 constexpr double kMaxObjectSize_m = 1.0;
+/// The largest mesh file import_mesh() reads (assimp holds several copies of
+/// it in memory) [bytes].
+constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t(256) << 20;
 
 struct ImportResult {
   CatalogEntry entry;          ///< files relative to the user folder: <name>/visual.obj, <name>/collision_NN.obj
@@ -57,7 +61,8 @@ struct ImportResult {
 };
 
 /// Imports `path`. Throws ImportError (the file and the problem) for an
-/// unreadable or corrupt file (with assimp's message), an empty mesh, NaN or
+/// unreadable or corrupt file (with assimp's message; a PLY's header is
+/// checked first, see ply_header.hpp), a file over kMaxMeshFileBytes, an empty mesh, NaN or
 /// infinite vertices, only degenerate triangles, a size outside
 /// [5 mm, 1 m], or bad options. Not watertight (volume then from the convex
 /// hull) and a decomposition that fills cavities are warnings. Same file and
