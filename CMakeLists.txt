@@ -5,6 +5,8 @@ option(BINPICK_BUILD_TESTS "Build the test suite" ON)
 option(BINPICK_BUILD_BENCHMARKS "Build the Google Benchmark targets" OFF)
 option(BINPICK_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(BINPICK_FUZZ "Build the libFuzzer targets (clang; everything built with ASan + UBSan)" OFF)
+set(BINPICK_SANITIZE "" CACHE STRING
+    "Build everything with sanitizers: address,undefined or thread (tools/sanitize.sh); empty for none")
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -28,6 +30,22 @@ if(BINPICK_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fsanitize=fuzzer-no-link -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(BINPICK_SANITIZE)
+  if(NOT BINPICK_SANITIZE MATCHES "^(address,undefined|address|undefined|thread)$")
+    message(FATAL_ERROR "BINPICK_SANITIZE='${BINPICK_SANITIZE}': one of address,undefined, address, undefined, thread")
+  endif()
+  if(BINPICK_FUZZ)
+    message(FATAL_ERROR "BINPICK_FUZZ already builds with ASan + UBSan: leave BINPICK_SANITIZE empty")
+  endif()
+  # Every translation unit, tests and executables included; a sanitizer report
+  # ends the process (undefined behaviour too), so a test that meets one fails.
+  add_compile_options(-fsanitize=${BINPICK_SANITIZE} -fno-omit-frame-pointer)
+  if(BINPICK_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+  add_link_options(-fsanitize=${BINPICK_SANITIZE})
 endif()
 
 # Warnings for every binpick target, errors only when asked.

@@ -16,6 +16,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/app.hpp"
 #include "cli/driver_run.hpp"
 
 #include "binpick/driver/cell_file.hpp"
@@ -259,7 +260,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return binpick::cli::exit_for(app, e) == 0 ? 0 : 2;
   }
   try {
     if (run) return run();

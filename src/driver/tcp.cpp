@@ -111,7 +111,7 @@ void TcpStream::send(const void* data, std::size_t size, Milliseconds timeout) {
     }
     if (n < 0 && errno == EINTR) continue;
     if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
-      if (!wait_for(fd_, POLLOUT, deadline)) fail("sending timed out");
+      if (!wait_for(fd_, POLLOUT, deadline)) fail("timed out after " + std::to_string(timeout.count()) + " ms sending");
       continue;
     }
     if (errno == EPIPE || errno == ECONNRESET) fail("the peer closed the connection while sending (" + errno_text() + ")");
@@ -119,7 +119,8 @@ void TcpStream::send(const void* data, std::size_t size, Milliseconds timeout) {
   }
 }
 
-std::size_t TcpStream::read_some(void* data, std::size_t size, Clock::time_point deadline, const char* doing) {
+std::size_t TcpStream::read_some(void* data, std::size_t size, Clock::time_point deadline, Milliseconds timeout,
+                                 const char* doing) {
   if (fd_ < 0) fail("not connected");
   for (;;) {
     const ssize_t n = ::recv(fd_, data, size, 0);
@@ -130,7 +131,8 @@ std::size_t TcpStream::read_some(void* data, std::size_t size, Clock::time_point
     // the connection instead (RFC 1122 4.2.2.13): the same hang-up.
     if (errno == ECONNRESET) fail(std::string("the peer closed the connection (reset) while ") + doing);
     if (errno != EAGAIN && errno != EWOULDBLOCK) fail(std::string(doing) + " failed (" + errno_text() + ")");
-    if (!wait_for(fd_, POLLIN, deadline)) fail(std::string("timed out ") + doing);
+    if (!wait_for(fd_, POLLIN, deadline))
+      fail("timed out after " + std::to_string(timeout.count()) + " ms " + doing);
   }
 }
 
@@ -140,7 +142,7 @@ void TcpStream::receive(void* data, std::size_t size, Milliseconds timeout) {
   const std::size_t buffered = std::min(size, buffer_.size());
   std::copy_n(buffer_.data(), buffered, p);
   buffer_.erase(0, buffered);
-  for (std::size_t got = buffered; got < size;) got += read_some(p + got, size - got, deadline, "receiving");
+  for (std::size_t got = buffered; got < size;) got += read_some(p + got, size - got, deadline, timeout, "receiving");
 }
 
 std::string TcpStream::read_line(Milliseconds timeout, std::size_t max_size) {
@@ -156,7 +158,7 @@ std::string TcpStream::read_line(Milliseconds timeout, std::size_t max_size) {
     }
     if (buffer_.size() > max_size) fail("a line longer than " + std::to_string(max_size) + " bytes");
     char chunk[512];
-    buffer_.append(chunk, read_some(chunk, sizeof chunk, deadline, "reading a line"));
+    buffer_.append(chunk, read_some(chunk, sizeof chunk, deadline, timeout, "reading a line"));
   }
 }
 

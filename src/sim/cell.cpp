@@ -22,12 +22,24 @@ std::string scene_path(const std::string& name_or_path) {
   return name_or_path;
 }
 
+namespace {
+
+// MuJoCo's compiler error on one line: it puts "Object name = ..., line = N"
+// on a line of its own.
+std::string one_line(std::string error) {
+  while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();
+  for (std::size_t at = 0; (at = error.find('\n', at)) != std::string::npos;) error.replace(at, 1, "; ");
+  return error;
+}
+
+}  // namespace
+
 ModelPtr load_model(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw ModelError(path + ": no such model file");
   char error[1024] = "";
   mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
-  if (!model) throw ModelError(path + ": MuJoCo: " + error);
+  if (!model) throw ModelError(path + ": MuJoCo: " + one_line(error));
   return ModelPtr(model, mj_deleteModel);
 }
 
@@ -45,7 +57,7 @@ ModelPtr load_model_from_string(const std::string& xml, const std::string& name)
   char error[1024] = "";
   mjModel* model = mj_loadXML(file.c_str(), vfs.get(), error, sizeof error);
   mj_deleteVFS(vfs.get());
-  if (!model) throw ModelError(name + ": MuJoCo: " + error);
+  if (!model) throw ModelError(name + ": MuJoCo: " + one_line(error));
   return ModelPtr(model, mj_deleteModel);
 }
 

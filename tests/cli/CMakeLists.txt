@@ -1,11 +1,15 @@
 # End-to-end tests of the binpick executable: exit codes, messages, files.
-add_executable(cli_tests cli_test.cpp)
-target_link_libraries(cli_tests PRIVATE binpick::io binpick::synthetic binpick::objects opencv_imgcodecs
-                      GTest::gtest GTest::gtest_main binpick_warnings)
+# bad_inputs_test.cpp: every kind of bad input and its message, the README's
+# table "What bad input gets" (BINPICK_UPDATE_README=1 rewrites it).
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+add_executable(cli_tests cli_test.cpp bad_inputs_test.cpp)
+target_link_libraries(cli_tests PRIVATE binpick::io binpick::synthetic binpick::objects opencv_imgcodecs ZLIB::ZLIB
+                      Threads::Threads GTest::gtest GTest::gtest_main binpick_warnings)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(cli_tests PRIVATE BINPICK_EXE="$<TARGET_FILE:binpick>"
-                           BINPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(cli_tests binpick)
+                           BINPICK_DRIVER_EXE="$<TARGET_FILE:binpick-driver>" BINPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(cli_tests binpick binpick-driver)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)  # one label: gtest_discover_tests flattens a list
 
 # The main job in its quick form (one repeat of 3 objects per experiment):

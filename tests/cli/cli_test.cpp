@@ -18,69 +18,8 @@
 #include "binpick/io/depth_io.hpp"
 #include "binpick/objects/catalog.hpp"
 #include "binpick/sim/synthetic_scene.hpp"
+#include "cli/cli_fixture.hpp"
 #include "objects/test_meshes.hpp"
-
-namespace fs = std::filesystem;
-
-namespace {
-
-struct Outcome {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("binpick_cli_" + std::string(info->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  Outcome run(const std::string& args) const {
-    const std::string cmd = std::string(BINPICK_EXE) + " " + args + " > " + (dir_ / "stdout").string() +
-                            " 2> " + (dir_ / "stderr").string();
-    const int status = std::system(cmd.c_str());
-    Outcome r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(dir_ / "stdout");
-    r.err = slurp(dir_ / "stderr");
-    return r;
-  }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  void write(const std::string& name, const std::string& text) const { std::ofstream(dir_ / name) << text; }
-  void write(const std::string& name, const std::vector<std::uint8_t>& bytes) const {
-    std::ofstream f(dir_ / name, std::ios::binary);
-    f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-  }
-  void write_camera(const std::string& name) const {
-    write(name, binpick::io::camera_yaml(binpick::synth::overhead_camera(1.3)));
-  }
-
-  // Expect exit 2, one error line naming `file` and saying `problem`, and
-  // no output folder.
-  void expect_bad_input(const std::string& args, const std::string& file, const std::string& problem) {
-    const Outcome r = run(args + " --out " + path("out"));
-    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
-    EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find(problem), std::string::npos) << r.err;
-    EXPECT_FALSE(fs::exists(path("out"))) << "output left behind for " << args;
-  }
-
-  fs::path dir_;
-};
 
 TEST_F(Cli, HelpAndVersion) {
   Outcome r = run("--help");
@@ -105,6 +44,8 @@ TEST_F(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run("plan --planner gpd").code, 2);
   EXPECT_EQ(run("plan --seed -3").code, 2);
   EXPECT_EQ(run("plan --depth-unit 0").code, 2);
+  EXPECT_EQ(run("render --scene bin --noise perlin --out " + path("out")).code, 2);
+  EXPECT_FALSE(fs::exists(path("out")));
 }
 
 TEST_F(Cli, PlansOnTheBuiltInSceneAndWritesEverything) {
@@ -195,56 +136,6 @@ TEST_F(Cli, AnEmptyFloorIsNoGrasp) {
   EXPECT_TRUE(fs::exists(path("out/grasps.json")));
 }
 
-TEST_F(Cli, MissingFiles) {
-  write_camera("camera.yaml");
-  expect_bad_input("plan --depth " + path("nope.png") + " --intrinsics " + path("camera.yaml"),
-                   "nope.png", "not exist");
-  expect_bad_input("plan --scene box --config " + path("nope.yaml"), "nope.yaml", "not exist");
-}
-
-TEST_F(Cli, AnImageThatIsNotADepthImage) {
-  write_camera("camera.yaml");
-  cv::imwrite(path("photo.png"), cv::Mat3b(480, 640, cv::Vec3b(10, 20, 30)));
-  expect_bad_input("plan --depth " + path("photo.png") + " --intrinsics " + path("camera.yaml"),
-                   "photo.png", "depth");
-  write("garbage.png", std::string("this is not a PNG"));
-  expect_bad_input("plan --depth " + path("garbage.png") + " --intrinsics " + path("camera.yaml"),
-                   "garbage.png", "");
-}
-
-TEST_F(Cli, ASizeThatDoesNotMatchTheIntrinsics) {
-  write_camera("camera.yaml");
-  write("small.png", binpick::io::encode_depth_png(binpick::DepthImage(240, 320, 1.3f)));
-  expect_bad_input("plan --depth " + path("small.png") + " --intrinsics " + path("camera.yaml"),
-                   "small.png", "320 x 240");
-}
-
-TEST_F(Cli, AllInvalidOrNegativeDepth) {
-  write_camera("camera.yaml");
-  write("zeros.png", binpick::io::encode_depth_png(binpick::DepthImage(480, 640, 0.0f)));
-  expect_bad_input("plan --depth " + path("zeros.png") + " --intrinsics " + path("camera.yaml"),
-                   "zeros.png", "invalid");
-  cv::Mat1f negative(480, 640, 1.3f);
-  negative(5, 5) = -0.5f;
-  cv::imwrite(path("negative.tiff"), negative);
-  expect_bad_input("plan --depth " + path("negative.tiff") + " --intrinsics " + path("camera.yaml"),
-                   "negative.tiff", "negative");
-}
-
-TEST_F(Cli, MalformedOrOutOfRangeYaml) {
-  write("depth.png", binpick::io::encode_depth_png(binpick::DepthImage(480, 640, 1.3f)));
-  write("broken.yaml", std::string("image_width: [640\nimage_height: 480\n"));
-  expect_bad_input("plan --depth " + path("depth.png") + " --intrinsics " + path("broken.yaml"),
-                   "broken.yaml", "");
-  write("nan.yaml", std::string("image_width: 640\nimage_height: 480\ncamera_matrix: {rows: 3, cols: 3, "
-                                "data: [.nan, 0, 319.5, 0, 525, 239.5, 0, 0, 1]}\n"));
-  expect_bad_input("plan --depth " + path("depth.png") + " --intrinsics " + path("nan.yaml"), "nan.yaml", "");
-  write("margin.yaml", std::string("filter:\n  depth_margin_m: -1\n"));
-  expect_bad_input("plan --config " + path("margin.yaml"), "margin.yaml", "filter.depth_margin_m");
-  write("typo.yaml", std::string("kmeans:\n  clustres: 8\n"));
-  expect_bad_input("plan --config " + path("typo.yaml"), "typo.yaml", "kmeans.clustres");
-}
-
 TEST_F(Cli, RenderedCellsPlanToGraspsOnObjects) {
   for (const char* scene : {"bin", "table"}) {
     const std::string d = path(std::string("render_") + scene);
@@ -272,16 +163,6 @@ TEST_F(Cli, RenderSameSeedSameBytes) {
   ASSERT_EQ(run("render --scene table --seed 6 --out " + path("c")).code, 0);
   EXPECT_EQ(slurp(path("a/depth.png")), slurp(path("b/depth.png")));
   EXPECT_NE(slurp(path("a/depth.png")), slurp(path("c/depth.png")));
-}
-
-TEST_F(Cli, RenderRejectsBadScenesAndOptions) {
-  expect_bad_input("render --scene " + path("nope.xml"), "nope.xml", "no such model file");
-  write("broken.xml", std::string("<mujoco><worldbody><geom type=\"box\" size=\"-1\"/></worldbody></mujoco>"));
-  expect_bad_input("render --scene " + path("broken.xml"), "broken.xml", "MuJoCo:");
-  write("nocamera.xml", std::string("<mujoco><worldbody><geom type=\"plane\" size=\"1 1 1\"/></worldbody></mujoco>"));
-  expect_bad_input("render --scene " + path("nocamera.xml"), "nocamera.xml", "kinect");
-  EXPECT_EQ(run("render --scene bin --noise perlin --out " + path("out")).code, 2);
-  EXPECT_FALSE(fs::exists(path("out")));
 }
 
 TEST_F(Cli, ObjectsListShowValidate) {
@@ -319,14 +200,6 @@ TEST_F(Cli, ObjectsContactSheet) {
 // ---------------------------------------------------------------- objects import
 
 namespace shapes = binpick::test_meshes;
-
-std::map<std::string, std::string> folder_bytes(const fs::path& root) {
-  std::map<std::string, std::string> out;
-  if (!fs::exists(root)) return out;
-  for (const auto& e : fs::recursive_directory_iterator(root))
-    if (e.is_regular_file()) out[fs::relative(e.path(), root).string()] = slurp(e.path());
-  return out;
-}
 
 TEST_F(Cli, ImportListShowValidateAUserObject) {
   write("cup.stl", shapes::stl_ascii(shapes::cup(0.04, 0.005, 0.09, 0.006)));
@@ -444,22 +317,6 @@ TEST_F(Cli, ImportRefusesTheBuiltInSet) {
   EXPECT_EQ(slurp(builtin + "/catalog.yaml"), catalog);
 }
 
-}  // namespace
-
-namespace {
-
-// A small experiment file: `extra` replaces or adds lines.
-std::string experiment_yaml(const std::string& name, const std::string& extra) {
-  return "name: " + name +
-         "\ntable: II\nlabel: Seperated(Wood)\nenvironment: table\narrangement: separated\nobjects: 2\n"
-         "planners: [gdi]\nrepeats: 1\nseed: 4\nk: {per_object: true}\n"
-         "pool: {names: [soap_bar, baseball, dry_erase_eraser]}\n"
-         "plan:\n  gripper: {max_finger_depth_m: 0.04}\n" +
-         extra;
-}
-
-}  // namespace
-
 TEST_F(Cli, TrialRunsAnExperimentFileAndWritesItsResults) {
   write("sep2.yaml", experiment_yaml("sep2", "paper: {not: 15, op: 15, mt: 15, alpha: 100, beta: 100}\n"));
   const Outcome r = run("trial --experiment " + path("sep2.yaml") + " --threads 1 --out " + path("out"));
@@ -511,28 +368,6 @@ TEST_F(Cli, ObjectsIsolationWritesTheTableOfObjectsAlone) {
   EXPECT_TRUE(fs::exists(path("iso/objects_attempts.csv")));
   EXPECT_FALSE(fs::exists(path("iso/tables.md")));  // no experiments, no tables
   expect_bad_input("objects isolation no_such_object", "objects", "no object 'no_such_object'");
-}
-
-TEST_F(Cli, TrialRejectsBadExperimentsAndWritesNothing) {
-  expect_bad_input("trial --experiment " + path("missing.yaml"), "missing.yaml", "no such experiment file");
-  write("typo.yaml", experiment_yaml("typo", "repeets: 3\n"));
-  expect_bad_input("trial --experiment " + path("typo.yaml"), "typo.yaml", "repeets");
-  write("range.yaml", experiment_yaml("range", "limits: {max_consecutive_failures: 0}\n"));
-  expect_bad_input("trial --experiment " + path("range.yaml"), "range.yaml", "max_consecutive_failures");
-  write("broken.yaml", std::string("name: broken\nobjects: [3\n"));
-  expect_bad_input("trial --experiment " + path("broken.yaml"), "broken.yaml", "malformed YAML");
-  write("pool.yaml", experiment_yaml("pool", "").replace(experiment_yaml("pool", "").find("soap_bar"), 8, "no_such"));
-  expect_bad_input("trial --experiment " + path("pool.yaml"), "pool.yaml", "no object 'no_such'");
-  write("env.yaml", experiment_yaml("env", "").replace(experiment_yaml("env", "").find("table\narr"), 5, "shelf"));
-  expect_bad_input("trial --experiment " + path("env.yaml"), "env.yaml", "environment");
-  write("sleep.yaml", experiment_yaml("sleep", "sleep: {motion_m: 0}\n"));
-  expect_bad_input("trial --experiment " + path("sleep.yaml"), "sleep.yaml", "sleep.motion_m");
-  write("sleepkey.yaml", experiment_yaml("sleepkey", "sleep: {enable: false}\n"));
-  expect_bad_input("trial --experiment " + path("sleepkey.yaml"), "sleepkey.yaml", "sleep.enable");
-  write("gap.yaml", experiment_yaml("gap", "min_gap_m: 0.5\n"));
-  expect_bad_input("trial --experiment " + path("gap.yaml"), "gap.yaml", "min_gap_m");
-  write("wallgap.yaml", experiment_yaml("wallgap", "wall_gap_m: -0.01\n"));
-  expect_bad_input("trial --experiment " + path("wallgap.yaml"), "wallgap.yaml", "wall_gap_m");
 }
 
 TEST_F(Cli, ObjectsTryRunsAnImportedMesh) {

@@ -71,9 +71,21 @@ TEST(Tcp, ASilentPeerIsATimeoutNamingTheEndpoint) {
     FAIL() << "no timeout";
   } catch (const ConnectionError& e) {
     EXPECT_NE(std::string(e.what()).find("127.0.0.1:" + std::to_string(listener.port())), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("timed out"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("timed out after 50 ms receiving"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(c.readable(10ms));
+}
+
+// (Not in the README's bad-input table: the resolver's own words differ
+// between machines.) A .invalid name never resolves (RFC 2606).
+TEST(Tcp, AHostNameThatDoesNotResolveIsAnErrorNamingIt) {
+  try {
+    (void)TcpStream::connect("no-such-host.invalid", 29999, 1000ms);
+    FAIL() << "connected";
+  } catch (const ConnectionError& e) {
+    EXPECT_NE(std::string(e.what()).find("no-such-host.invalid:29999: cannot resolve the address ("), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Tcp, APeerThatClosesMidMessageIsAnError) {

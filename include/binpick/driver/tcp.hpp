@@ -64,8 +64,9 @@ class TcpStream {
   TcpStream(int fd, std::string endpoint) : fd_(fd), endpoint_(std::move(endpoint)) {}
   friend class TcpListener;
   [[noreturn]] void fail(const std::string& what) const;
+  /// `timeout` is what `deadline` was set from, for the message.
   std::size_t read_some(void* data, std::size_t size, std::chrono::steady_clock::time_point deadline,
-                        const char* doing);
+                        Milliseconds timeout, const char* doing);
   int fd_ = -1;
   std::string endpoint_;
   std::string buffer_;  ///< bytes read past a line's end
