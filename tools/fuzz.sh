@@ -2,8 +2,9 @@
 # Fuzzing the parsers of outside bytes (libFuzzer, ASan + UBSan; issue 13).
 #
 #   tools/fuzz.sh TARGET SECONDS   a long run of one target (fuzz_rtde, fuzz_urscript,
-#                                  fuzz_depth_stream, fuzz_cell_file, fuzz_depth_file,
-#                                  fuzz_camera_yaml, fuzz_plan_config, fuzz_mesh_import)
+#                                  fuzz_depth_stream, fuzz_cell_file, fuzz_replies,
+#                                  fuzz_depth_file, fuzz_camera_yaml, fuzz_plan_config,
+#                                  fuzz_experiment, fuzz_mesh_import)
 #   tools/fuzz.sh --ci [SECONDS]   every target: its regression inputs once, then
 #                                  SECONDS (default 10) of fuzzing each; what .ci/run does
 #
@@ -18,8 +19,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
-targets=(fuzz_rtde fuzz_urscript fuzz_depth_stream fuzz_cell_file fuzz_depth_file fuzz_camera_yaml fuzz_plan_config fuzz_mesh_import)
+usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; }
+targets=(fuzz_rtde fuzz_urscript fuzz_depth_stream fuzz_cell_file fuzz_replies fuzz_depth_file fuzz_camera_yaml fuzz_plan_config
+         fuzz_experiment fuzz_mesh_import)
 
 ci=0
 if [ "${1:-}" = "--ci" ]; then
