@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzing the parsers of outside bytes (libFuzzer, ASan + UBSan; issue 13).
 #
-#   tools/fuzz.sh TARGET SECONDS   a long run of one target (fuzz_rtde, fuzz_urscript,
+#   tools/fuzz.sh TARGET SECONDS   a long run of one target (fuzz_rtde, fuzz_rtde_server, fuzz_urscript,
 #                                  fuzz_depth_stream, fuzz_cell_file, fuzz_replies,
 #                                  fuzz_depth_file, fuzz_camera_yaml, fuzz_plan_config,
 #                                  fuzz_experiment, fuzz_mesh_import)
@@ -20,7 +20,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; }
-targets=(fuzz_rtde fuzz_urscript fuzz_depth_stream fuzz_cell_file fuzz_replies fuzz_depth_file fuzz_camera_yaml fuzz_plan_config
+targets=(fuzz_rtde fuzz_rtde_server fuzz_urscript fuzz_depth_stream fuzz_cell_file fuzz_replies fuzz_depth_file fuzz_camera_yaml fuzz_plan_config
          fuzz_experiment fuzz_mesh_import)
 
 ci=0

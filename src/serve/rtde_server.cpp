@@ -22,6 +22,7 @@ namespace {
 constexpr Milliseconds kPoll = 10ms;            // the longest a thread waits before looking at stop_
 constexpr Milliseconds kReadTimeout = 1000ms;   // for the rest of a message once it has begun
 constexpr std::size_t kMaxNamesBytes = 2048;    // the guide's limit on a recipe's name list
+constexpr double kMinFrequencyHz = 1e-3;        // binpick's (the guide gives no lower limit)
 constexpr std::uint16_t kLowestProtocol = 1;
 constexpr std::uint16_t kHighestProtocol = 2;
 
@@ -55,8 +56,8 @@ struct RtdeServer::Connection {
 };
 
 void RtdeServer::Config::validate() const {
-  if (!(std::isfinite(time_scale) && time_scale > 0.0))
-    throw std::invalid_argument("RtdeServer::Config::time_scale must be finite and > 0, got " + format_number(time_scale));
+  if (!(time_scale >= 1e-3 && time_scale <= 1e3))
+    throw std::invalid_argument("RtdeServer::Config::time_scale must be in [0.001, 1000], got " + format_number(time_scale));
   if (max_clients < 1)
     throw std::invalid_argument("RtdeServer::Config::max_clients must be >= 1, got " + std::to_string(max_clients));
   if (send_timeout < 1ms)
@@ -282,8 +283,10 @@ void RtdeServer::setup_outputs(Connection& c, const rtde::Message& message, rtde
   if (names.empty()) refusal = "an output recipe needs at least one variable";
   if (names_text.size() > kMaxNamesBytes)
     refusal = "the output names are " + std::to_string(names_text.size()) + " bytes, at most 2048";
-  if (!(std::isfinite(frequency_hz) && frequency_hz > 0.0 && frequency_hz <= rtde::kMaxFrequencyCb3Hz))
-    refusal = "output frequency " + format_number(frequency_hz) + " Hz is not in (0, 125]";
+  // Not below one package in about 17 minutes: a smaller frequency (found by
+  // fuzz_rtde_server: 1.5e-310 Hz) made the period overflow the clock.
+  if (!(frequency_hz >= kMinFrequencyHz && frequency_hz <= rtde::kMaxFrequencyCb3Hz))
+    refusal = "output frequency " + format_number(frequency_hz) + " Hz is not in [0.001, 125]";
   if (refusal.empty() && c.next_recipe_id > 255) refusal = "no recipe ids left on this connection";
 
   if (refusal.empty()) {

@@ -10,6 +10,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -46,17 +47,24 @@ int listener(std::uint16_t* port) {
 // The peer: accepts one connection, sends `size` bytes, closes its side for
 // writing, and reads until the client closes (so no reset loses its bytes).
 void serve(int listen_fd, const std::uint8_t* data, std::size_t size) {
-  const int c = ::accept(listen_fd, nullptr, nullptr);
-  if (c < 0) return;
+  // (libFuzzer's timer interrupts system calls with SIGALRM: EINTR is retried.)
+  int c = -1;
+  do c = ::accept(listen_fd, nullptr, nullptr);
+  while (c < 0 && errno == EINTR);
+  if (c < 0) std::abort();  // the client connected: there is one to accept
   while (size > 0) {
     const ssize_t n = ::send(c, data, size, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
     data += n;
     size -= static_cast<std::size_t>(n);
   }
   ::shutdown(c, SHUT_WR);
   char sink[512];
-  while (::recv(c, sink, sizeof sink, 0) > 0) {
+  for (;;) {
+    const ssize_t n = ::recv(c, sink, sizeof sink, 0);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
   }
   ::close(c);
 }

@@ -185,8 +185,10 @@ TEST(RtdeServer, MisuseOfTheOwnersSideThrowsNamingTheArgument) {
   }
   EXPECT_THROW(server.input("actual_q"), std::invalid_argument);
   RtdeServer::Config config;
-  config.time_scale = 0.0;
-  EXPECT_THROW(RtdeServer{config}, std::invalid_argument);
+  for (const double scale : {0.0, 1e-300, 1e300}) {  // the period of 1 Hz must stay in the clock's range
+    config.time_scale = scale;
+    EXPECT_THROW(RtdeServer{config}, std::invalid_argument) << scale;
+  }
   config.time_scale = 1.0;
   config.max_clients = 0;
   EXPECT_THROW(RtdeServer{config}, std::invalid_argument);
@@ -344,8 +346,11 @@ TEST(RtdeServer, BadFrequenciesAreRefusedWithATextMessage) {
   put16(version, 2);
   raw.send('V', version);
   ASSERT_EQ(raw.receive('V').payload, Bytes{1});
+  // 1.5e-310 Hz (a denormal, found by fuzz_rtde_server) was taken, and its
+  // period overflowed the clock: undefined behaviour, then a server that
+  // never answered again on that connection.
   for (const double f : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(),
-                         std::numeric_limits<double>::infinity(), 125.5, 500.0}) {
+                         std::numeric_limits<double>::infinity(), 125.5, 500.0, 1.5e-310, 0.0009}) {
     raw.texts.clear();
     const auto [id, types] = raw.setup_outputs(f, "timestamp,actual_q");
     EXPECT_EQ(id, 0) << f;
@@ -353,7 +358,8 @@ TEST(RtdeServer, BadFrequenciesAreRefusedWithATextMessage) {
     ASSERT_EQ(raw.texts.size(), 1u) << f;
     EXPECT_TRUE(contains(raw.texts[0], "frequency")) << raw.texts[0];
   }
-  // Still served: a good recipe after the bad ones.
+  // Still served: good recipes after the bad ones, the slowest allowed too.
+  EXPECT_GE(raw.setup_outputs(0.001, "timestamp").first, 1);
   EXPECT_GE(raw.setup_outputs(125.0, "timestamp").first, 1);
 
   RtdeClient client;

@@ -15,8 +15,9 @@
 //  - 'V': protocol 1 and 2 are accepted (a CB3 from 3.5 speaks both), any
 //    other version is answered accepted = 0. Until a version is accepted the
 //    connection speaks protocol 1.
-//  - 'O': protocol 2 carries the frequency [Hz], which must be finite, > 0
-//    and <= 125 (the CB3's real-time loop); protocol 1 carries names only
+//  - 'O': protocol 2 carries the frequency [Hz], which must be in
+//    [0.001, 125] (the CB3's real-time loop; the guide gives no lower limit,
+//    binpick's keeps the period in the clock's range); protocol 1 carries names only
 //    and streams at 125 Hz, its reply without a recipe id. A refused recipe
 //    (bad frequency, an unknown name, no names, names over the guide's 2048
 //    bytes, a setup while started) is answered recipe id 0 (the types listed,
@@ -65,7 +66,7 @@ class RtdeServer {
     /// Simulated seconds per real second, > 0 and finite: at 4 a client's
     /// 125 Hz recipe gets 500 packages per real second, each 8 ms of
     /// simulated time apart.
-    double time_scale = 1.0;
+    double time_scale = 1.0;              ///< simulated seconds a wall second, [0.001, 1000]
     int max_clients = 8;                  ///< connections served at once, >= 1
     /// The 'v' reply; by default a CB3 3.15 build.
     rtde::ControllerVersion controller_version{3, 15, 8, 106339};
