@@ -39,6 +39,11 @@ Bytes read_file(const std::string& path) {
   const fs::file_status status = fs::status(path, ec);
   if (!fs::exists(status)) throw InputError(path, "file not found");
   if (fs::is_directory(status)) throw InputError(path, "is a directory, not a depth image file");
+  // Not read whole when it is larger than any depth image binpick reads.
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > kMaxDepthFileBytes)
+    throw InputError(path, std::to_string(size >> 20) + " MiB, larger than any depth image binpick reads (" +
+                               std::to_string(kMaxDepthFileBytes >> 20) + " MiB: 2^26 px of float32 and headers)");
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(path,
@@ -319,10 +324,8 @@ DepthImage read_npy(const std::string& path, const Bytes& bytes, double unit_m) 
   if (rows == 0 || cols == 0) {
     throw InputError(path, "empty array, shape " + shape_string(header.shape));
   }
-  if (rows > std::numeric_limits<int>::max() || cols > std::numeric_limits<int>::max() ||
-      rows * cols > std::numeric_limits<int>::max()) {
-    throw InputError(path, "array too large, shape " + shape_string(header.shape));
-  }
+  if (const std::string big = detail::too_large(cols, rows); !big.empty())
+    throw InputError(path, "shape " + shape_string(header.shape) + ": " + big);
   const std::size_t item = is_float ? 4 : 2;
   const std::size_t needed = static_cast<std::size_t>(rows * cols) * item;
   const std::size_t available = bytes.size() - data_offset;

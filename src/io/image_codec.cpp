@@ -13,17 +13,17 @@
 #include "binpick/io/error.hpp"
 
 namespace binpick::io::detail {
-namespace {
 
-using Bytes = std::vector<std::uint8_t>;
-
-// "" for a size binpick decodes, else why not (before any pixel is allocated).
 std::string too_large(long long width, long long height) {
   if (width <= kMaxImageSide_px && height <= kMaxImageSide_px && width * height <= kMaxImagePixels) return "";
   return std::to_string(width) + " x " + std::to_string(height) + " px is over the " +
          std::to_string(kMaxImageSide_px) + " px a side and " + std::to_string(kMaxImagePixels) +
          " px in all that binpick reads";
 }
+
+namespace {
+
+using Bytes = std::vector<std::uint8_t>;
 
 // ---- PNG ---------------------------------------------------------------
 

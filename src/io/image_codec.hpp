@@ -17,6 +17,9 @@ namespace binpick::io::detail {
 /// allocated (a 100-byte PNG can claim a 16 GB image).
 constexpr int kMaxImageSide_px = 16384;
 constexpr long long kMaxImagePixels = 1LL << 26;
+/// "" for a size binpick decodes, else why not, naming the size (before any
+/// pixel is allocated).
+std::string too_large(long long width, long long height);
 
 /// A PNG as OpenCV's imdecode(IMREAD_UNCHANGED) gives it: 8- or 16-bit,
 /// 1 (grey), 2 (grey and alpha), 3 (BGR; palettes too) or 4 (BGRA)

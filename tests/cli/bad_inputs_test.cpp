@@ -224,6 +224,18 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
                   static_cast<std::uint32_t>(::crc32(0, reinterpret_cast<const Bytef*>(png.data() + 12), 17)));
          put(d, "huge.png", png);
        }},
+      {"depth: a .npy header claiming 100000 x 100000 px", plan + "huge.npy", "huge.npy", "100000 x 100000 px",
+       [](const fs::path& d) {
+         camera(d);
+         put(d, "huge.npy", npy("{'descr': '<f4', 'fortran_order': False, 'shape': (100000, 100000), }",
+                                std::string(8, '\0')));
+       }},
+      {"depth: a file larger than any depth image", plan + "scan.tiff", "scan.tiff", "larger than any depth image",
+       [](const fs::path& d) {
+         camera(d);
+         put(d, "scan.tiff", std::string("II*\0", 4));
+         fs::resize_file(d / "scan.tiff", binpick::io::kMaxDepthFileBytes + 1);  // sparse: takes no disk
+       }},
       {"depth: another size than the intrinsics", plan + "small.png", "small.png", "320 x 240",
        [](const fs::path& d) { camera(d);
          put(d, "small.png", depth_png(240, 320)); }},

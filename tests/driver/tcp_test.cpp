@@ -128,5 +128,32 @@ TEST(Tcp, AnOverlongLineIsAnError) {
   EXPECT_EQ(peer.join(), "");
 }
 
+// A peer that trickles a byte every 5 ms and never ends the line is cut off
+// at the reply's deadline, not kept waiting byte after byte (a timeout per
+// read would wait for its 2 s, then say it closed).
+TEST(Tcp, APeerThatTricklesIsCutOffAtTheDeadline) {
+  TcpListener listener;
+  Peer peer([&] {
+    TcpStream s = listener.accept(2000ms);
+    for (int i = 0; i < 400; ++i) {
+      try {
+        s.send("x", 100ms);
+      } catch (const ConnectionError&) {
+        return;  // the client gave up and closed
+      }
+      std::this_thread::sleep_for(5ms);
+    }
+  });
+  TcpStream c = TcpStream::connect("127.0.0.1", listener.port(), 1000ms);
+  try {
+    c.read_line(100ms);
+    FAIL() << "read a line";
+  } catch (const ConnectionError& e) {
+    EXPECT_NE(std::string(e.what()).find("timed out after 100 ms reading a line"), std::string::npos) << e.what();
+  }
+  c.close();
+  EXPECT_EQ(peer.join(), "");
+}
+
 }  // namespace
 }  // namespace binpick::driver

@@ -267,9 +267,25 @@ TEST(DepthIo, AHeaderClaimingAHugeImageIsRefusedBeforeItsPixelsAreAllocated) {
   expect_input_error([&] { read_depth(wide_png); }, wide_png, "10000 x 10000 px is over");
   const std::string big_tiff = dir.write("big.tiff", float_tiff(40000, 40000, float_data({0.5f, 0.6f})));
   expect_input_error([&] { read_depth(big_tiff); }, big_tiff, "40000 x 40000 px is over");
+  // A .npy's shape is held to the same limits (it was only checked against
+  // the bytes the file holds, after reading them all).
+  const std::string big_npy =
+      dir.write("big.npy", npy("{'descr': '<f4', 'fortran_order': False, 'shape': (100000, 100000), }", Bytes(8, 0)));
+  expect_input_error([&] { read_depth(big_npy); }, big_npy, "shape (100000, 100000): 100000 x 100000 px is over");
   // The same files at their true size still read.
   const std::string small_tiff = dir.write("small.tiff", float_tiff(2, 1, float_data({0.5f, 0.6f})));
   EXPECT_EQ(read_depth(small_tiff).cols, 2);
+}
+
+// A file larger than any depth image binpick reads is refused before it is
+// read (a sparse file: it takes no disk).
+TEST(DepthIo, AFileLargerThanAnyDepthImageIsNotRead) {
+  TempDir dir;
+  const std::string path = dir.write("huge.npy", Bytes{0x93, 'N', 'U', 'M', 'P', 'Y'});
+  std::filesystem::resize_file(path, kMaxDepthFileBytes + 1);
+  expect_input_error([&] { read_depth(path); }, path, "272 MiB, larger than any depth image binpick reads");
+  std::filesystem::resize_file(path, 6);
+  expect_input_error([&] { read_depth(path); }, path, "npy");  // read, and refused for what it holds
 }
 
 TEST(DepthIo, MissingFileAndUnknownExtension) {

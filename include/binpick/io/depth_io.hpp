@@ -15,14 +15,20 @@
 
 namespace binpick::io {
 
+/// The largest depth file read_depth() reads (larger ones are refused before
+/// they are read): 2^26 px of float32, the most pixels any reader decodes,
+/// and room for headers [bytes].
+constexpr std::uintmax_t kMaxDepthFileBytes = (std::uintmax_t(4) << 26) + (std::uintmax_t(16) << 20);
+
 struct DepthReadOptions {
   double integer_unit_m = 0.001;  ///< metres per count in 16-bit PNG and uint16 .npy, (0, 1]
 };
 
 /// Reads a depth image, choosing the format by extension. Throws InputError
 /// naming the file when it is missing, unreadable, not a depth image (8-bit,
-/// colour, wrong dtype or rank), holds negative or infinite values, or holds no
-/// valid pixel.
+/// colour, wrong dtype or rank), larger than kMaxDepthFileBytes or than the
+/// 16384 px a side and 2^26 px the readers decode, holds negative or infinite
+/// values, or holds no valid pixel.
 DepthImage read_depth(const std::string& path, const DepthReadOptions& options = {});
 
 /// 16-bit PNG bytes of `depth` in `unit_m` counts (invalid -> 0). Throws
