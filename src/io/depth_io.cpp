@@ -42,7 +42,7 @@ Bytes read_file(const std::string& path) {
   // Not read whole when it is larger than any depth image binpick reads.
   const std::uintmax_t size = fs::file_size(path, ec);
   if (!ec && size > kMaxDepthFileBytes)
-    throw InputError(path, std::to_string(size >> 20) + " MiB, larger than any depth image binpick reads (" +
+    throw InputError(path, std::to_string(size) + " bytes, larger than any depth image binpick reads (at most " +
                                std::to_string(kMaxDepthFileBytes >> 20) + " MiB: 2^26 px of float32 and headers)");
   std::ifstream in(path, std::ios::binary);
   if (!in) {

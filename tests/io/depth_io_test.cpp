@@ -283,7 +283,7 @@ TEST(DepthIo, AFileLargerThanAnyDepthImageIsNotRead) {
   TempDir dir;
   const std::string path = dir.write("huge.npy", Bytes{0x93, 'N', 'U', 'M', 'P', 'Y'});
   std::filesystem::resize_file(path, kMaxDepthFileBytes + 1);
-  expect_input_error([&] { read_depth(path); }, path, "272 MiB, larger than any depth image binpick reads");
+  expect_input_error([&] { read_depth(path); }, path, "285212673 bytes, larger than any depth image binpick reads (at most 272 MiB");
   std::filesystem::resize_file(path, 6);
   expect_input_error([&] { read_depth(path); }, path, "npy");  // read, and refused for what it holds
 }
