@@ -23,6 +23,10 @@ target_include_directories(binpick_core PUBLIC
 target_link_libraries(binpick_core
   PUBLIC Eigen3::Eigen opencv_core opencv_imgproc
   PRIVATE $<BUILD_INTERFACE:binpick_warnings>)
+if(BINPICK_SANITIZE)
+  # A sanitized build's library needs its sanitizers' run-time in whatever links it.
+  target_link_options(binpick_core INTERFACE -fsanitize=${BINPICK_SANITIZE})
+endif()
 
 # binpick::synthetic — ray-cast scenes of primitives (built-in scenes, tests).
 add_library(binpick_synthetic sim/synthetic_scene.cpp sim/kinect_noise.cpp)
