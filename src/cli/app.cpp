@@ -40,7 +40,7 @@ int run_app(int argc, char** argv, const AddCommands& add) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return exit_for(app, e) == 0 ? kExitOk : kExitBadInput;
+    return exit_for(app, e);
   }
   if (quiet) spdlog::set_level(spdlog::level::warn);
   return run();

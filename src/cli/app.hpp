@@ -27,7 +27,7 @@ int run_app(int argc, char** argv, const AddCommands& add);
 /// (sub)command, `binpick plan: error: --depth: File does not exist: x.png
 /// (binpick plan --help)`, and gives 2.
 inline int exit_for(CLI::App& app, const CLI::ParseError& e) {
-  if (e.get_exit_code() == 0) return app.exit(e);
+  if (e.get_exit_code() == 0) return app.exit(e);  // 0
   std::string who = app.get_name();
   for (const CLI::App* sub = &app;;) {
     const auto parsed = sub->get_subcommands();

@@ -260,7 +260,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return binpick::cli::exit_for(app, e) == 0 ? 0 : 2;
+    return binpick::cli::exit_for(app, e);
   }
   try {
     if (run) return run();

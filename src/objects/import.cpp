@@ -398,12 +398,12 @@ ImportResult import_mesh(const std::string& path, const ImportOptions& o) {
   const std::uintmax_t file_bytes = fs::file_size(path, ec);
   if (ec) fail(path, "cannot read its size: " + ec.message());
   if (file_bytes > kMaxMeshFileBytes)
-    fail(path, fmt("%.0f MiB, over the %.0f MiB a mesh file may have (decimate it first)", double(file_bytes) / (1 << 20),
-                   double(kMaxMeshFileBytes) / (1 << 20)));
+    fail(path, std::to_string(file_bytes) + " bytes, larger than the " + std::to_string(kMaxMeshFileBytes >> 20) +
+                   " MiB a mesh file may have (decimate it first)");
   ImportResult r;
   const std::string bytes = read_bytes(path);
   // assimp reads any file starting with "ply" (any case) as a PLY, whatever
-  // its extension (fuzz_mesh_import found the loop below in a ".gltf").
+  // its extension (fuzz_mesh_import found its endless loop in a ".gltf").
   if (lower(bytes.substr(0, 3)) == "ply") {
     try {
       (void)read_ply_header(bytes);

@@ -314,7 +314,7 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
       {"mesh: a PLY claiming 400 million vertices", import + "huge.ply", "huge.ply", "claims 400000000",
        mesh("huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 400000000\nproperty float x\n"
                         "end_header\n" + std::string(40, '\0'))},
-      {"mesh: a file over 256 MiB", import + "scan.stl", "scan.stl", "256 MiB",
+      {"mesh: a file over 256 MiB", import + "scan.stl", "scan.stl", "larger than the 256 MiB",
        [](const fs::path& d) {
          put(d, "scan.stl", std::string("solid scan\n"));
          fs::resize_file(d / "scan.stl", (std::uintmax_t(257) << 20));  // sparse: takes no disk
