@@ -30,8 +30,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   a.sin_family = AF_INET;
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   a.sin_port = htons(server.port());
-  if (fd < 0 || ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) std::abort();
-  // (libFuzzer's timer interrupts system calls with SIGALRM: EINTR is retried.)
+  // (libFuzzer's timer interrupts system calls with SIGALRM: EINTR is retried;
+  // an interrupted connect goes on, and connect again says when it is done.)
+  if (fd < 0) std::abort();
+  int r = ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  while (r != 0 && (errno == EINTR || errno == EALREADY)) {
+    r = ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    if (r != 0 && errno == EISCONN) r = 0;
+  }
+  if (r != 0) std::abort();
   for (std::size_t sent = 0; sent < size;) {
     const ssize_t n = ::send(fd, data + sent, size - sent, MSG_NOSIGNAL);
     if (n < 0 && errno == EINTR) continue;
@@ -46,9 +53,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (;;) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     pollfd p{fd, POLLIN, 0};
-    const int r = ::poll(&p, 1, static_cast<int>(std::max<long long>(0, left.count())));
-    if (r < 0 && errno == EINTR) continue;
-    if (r != 1) std::abort();
+    const int ready = ::poll(&p, 1, static_cast<int>(std::max<long long>(0, left.count())));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready != 1) std::abort();
     const ssize_t n = ::recv(fd, sink, sizeof sink, 0);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
