@@ -188,6 +188,12 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
   const auto experiment = [](const std::string& extra) {
     return [extra](const fs::path& d) { put(d, "e.yaml", experiment_yaml("e", extra)); };
   };
+  const auto frame = [](const std::string& name, const std::string& bytes) {  // beside camera.yaml
+    return [name, bytes](const fs::path& d) {
+      camera(d);
+      put(d, name, bytes);
+    };
+  };
   const auto mesh = [](const std::string& name, const std::string& bytes) {
     return [name, bytes](const fs::path& d) { put(d, name, bytes); };
   };
@@ -206,8 +212,7 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
          cv::imwrite((d / "photo.png").string(), cv::Mat3b(480, 640, cv::Vec3b(10, 20, 30)));
        }},
       {"depth: not an image", plan + "garbage.png", "garbage.png", "",
-       [](const fs::path& d) { camera(d);
-         put(d, "garbage.png", std::string("this is not a PNG")); }},
+       frame("garbage.png", std::string("this is not a PNG"))},
       {"depth: a PNG cut short", plan + "cut.png", "cut.png", "",
        [](const fs::path& d) {
          camera(d);
@@ -225,11 +230,8 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
          put(d, "huge.png", png);
        }},
       {"depth: a .npy header claiming 100000 x 100000 px", plan + "huge.npy", "huge.npy", "100000 x 100000 px",
-       [](const fs::path& d) {
-         camera(d);
-         put(d, "huge.npy", npy("{'descr': '<f4', 'fortran_order': False, 'shape': (100000, 100000), }",
-                                std::string(8, '\0')));
-       }},
+       frame("huge.npy", npy("{'descr': '<f4', 'fortran_order': False, 'shape': (100000, 100000), }",
+                   std::string(8, '\0')))},
       {"depth: a file larger than any depth image", plan + "scan.tiff", "scan.tiff", "larger than any depth image",
        [](const fs::path& d) {
          camera(d);
@@ -237,11 +239,9 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
          fs::resize_file(d / "scan.tiff", binpick::io::kMaxDepthFileBytes + 1);  // sparse: takes no disk
        }},
       {"depth: another size than the intrinsics", plan + "small.png", "small.png", "320 x 240",
-       [](const fs::path& d) { camera(d);
-         put(d, "small.png", depth_png(240, 320)); }},
+       frame("small.png", depth_png(240, 320))},
       {"depth: every pixel invalid (0)", plan + "zeros.png", "zeros.png", "invalid",
-       [](const fs::path& d) { camera(d);
-         put(d, "zeros.png", depth_png(480, 640, 0.0f)); }},
+       frame("zeros.png", depth_png(480, 640, 0.0f))},
       {"depth: a negative depth (float TIFF)", plan + "negative.tiff", "negative.tiff", "negative",
        [](const fs::path& d) {
          camera(d);
@@ -250,26 +250,16 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
          cv::imwrite((d / "negative.tiff").string(), negative);
        }},
       {"depth: .npy of a dtype it does not read", plan + "i8.npy", "i8.npy", "<i8",
-       [](const fs::path& d) {
-         camera(d);
-         put(d, "i8.npy", npy("{'descr': '<i8', 'fortran_order': False, 'shape': (2, 2), }",
-                                         std::string(32, '\0')));
-       }},
+       frame("i8.npy", npy("{'descr': '<i8', 'fortran_order': False, 'shape': (2, 2), }",
+                   std::string(32, '\0')))},
       {"depth: .npy of three channels", plan + "rgb.npy", "rgb.npy", "shape",
-       [](const fs::path& d) {
-         camera(d);
-         put(d, "rgb.npy", npy("{'descr': '<f4', 'fortran_order': False, 'shape': (2, 2, 3), }",
-                                          std::string(48, '\0')));
-       }},
+       frame("rgb.npy", npy("{'descr': '<f4', 'fortran_order': False, 'shape': (2, 2, 3), }",
+                   std::string(48, '\0')))},
       {"depth: .npy shorter than its shape", plan + "short.npy", "short.npy", "",
-       [](const fs::path& d) {
-         camera(d);
-         put(d, "short.npy", npy("{'descr': '<f4', 'fortran_order': False, 'shape': (480, 640), }",
-                                            std::string(100, '\0')));
-       }},
+       frame("short.npy", npy("{'descr': '<f4', 'fortran_order': False, 'shape': (480, 640), }",
+                   std::string(100, '\0')))},
       {"depth: a format it does not read", plan + "depth.jpg", "depth.jpg", "",
-       [](const fs::path& d) { camera(d);
-         put(d, "depth.jpg", std::string("\xff\xd8\xff")); }},
+       frame("depth.jpg", std::string("\xff\xd8\xff"))},
       // Intrinsics and the planner's configuration.
       {"camera: no such file", "binpick plan --depth depth.png --intrinsics nope.yaml --out out", "nope.yaml",
        "not exist", [](const fs::path& d) { put(d, "depth.png", depth_png()); }},
