@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Fuzzing the parsers of outside bytes (libFuzzer, ASan + UBSan; issue 13).
 #
-#   tools/fuzz.sh TARGET SECONDS   a long run of one target (fuzz_rtde, fuzz_rtde_server, fuzz_urscript,
+#   tools/fuzz.sh TARGET SECONDS [RUNS]
+#                                  a long run of one target (fuzz_rtde, fuzz_rtde_server, fuzz_urscript,
 #                                  fuzz_depth_stream, fuzz_cell_file, fuzz_replies,
 #                                  fuzz_depth_file, fuzz_camera_yaml, fuzz_plan_config,
-#                                  fuzz_experiment, fuzz_mesh_import)
+#                                  fuzz_experiment, fuzz_mesh_import); it stops after
+#                                  SECONDS or after RUNS executions, whichever comes first
 #   tools/fuzz.sh --ci [SECONDS]   every target: its regression inputs once, then
 #                                  SECONDS (default 10) of fuzzing each; what .ci/run does
 #
@@ -19,7 +21,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
 targets=(fuzz_rtde fuzz_rtde_server fuzz_urscript fuzz_depth_stream fuzz_cell_file fuzz_replies fuzz_depth_file fuzz_camera_yaml fuzz_plan_config
          fuzz_experiment fuzz_mesh_import)
 
@@ -28,9 +30,10 @@ if [ "${1:-}" = "--ci" ]; then
   ci=1
   seconds=${2:-10}
   run=("${targets[@]}")
-elif [ $# -eq 2 ]; then
+elif [ $# -eq 2 ] || [ $# -eq 3 ]; then
   run=("$1")
   seconds=$2
+  max_runs=${3:-}
   if ! printf '%s\n' "${targets[@]}" | grep -qx "$1"; then
     echo "fuzz.sh: no target '$1' (one of: ${targets[*]})" >&2
     exit 2
@@ -41,6 +44,10 @@ else
 fi
 if ! [[ "$seconds" =~ ^[0-9]+$ ]] || [ "$seconds" -lt 1 ]; then
   echo "fuzz.sh: SECONDS must be a whole number of seconds, 1 or more, got '$seconds'" >&2
+  exit 2
+fi
+if [ -n "${max_runs:-}" ] && { ! [[ "$max_runs" =~ ^[0-9]+$ ]] || [ "$max_runs" -lt 1 ]; }; then
+  echo "fuzz.sh: RUNS must be a whole number of executions, 1 or more, got '$max_runs'" >&2
   exit 2
 fi
 if ! command -v clang++-14 >/dev/null; then
@@ -75,10 +82,13 @@ for t in "${run[@]}"; do
   log=build-fuzz/artifacts/$name/fuzz.log
   dict=()
   [ -f tests/fuzz/"$name".dict ] && dict=(-dict=tests/fuzz/"$name".dict)
-  if "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 "${dict[@]}" \
+  limit=()
+  [ -n "${max_runs:-}" ] && limit=(-runs="$max_runs")
+  start=$SECONDS
+  if "$bin" -max_total_time="$seconds" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 "${dict[@]}" \
       -artifact_prefix="$artifacts" "$corpus" "${seeds[@]}" >"$log" 2>&1; then
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
-    echo "fuzz.sh: $t: $runs executions in ${seconds} s, nothing found (corpus $(ls "$corpus" | wc -l) inputs)"
+    echo "fuzz.sh: $t: $runs executions in $((SECONDS - start)) s, nothing found (corpus $(ls "$corpus" | wc -l) inputs)"
   else
     echo "fuzz.sh: $t FOUND something: $(grep -m1 -E 'ERROR|runtime error|Test unit written' "$log" || true)" >&2
     echo "fuzz.sh:   the input and the log are in build-fuzz/artifacts/$name/" >&2
