@@ -40,7 +40,11 @@ void check_keys(const std::string& file, const std::string& where, const YAML::N
                 const std::set<std::string>& allowed) {
   if (!node.IsMap()) fail(file, where, node, "expected a mapping, got " + io::detail::describe_node(node));
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    // (YAML allows a mapping, a sequence or null as a key: "? {a: 1}: 2".)
+    if (!kv.first.IsScalar())
+      fail(file, where.empty() ? "the top level" : where, kv.first,
+           "a key must be a name, got " + io::detail::describe_node(kv.first));
+    const std::string key = kv.first.Scalar();
     if (!allowed.count(key)) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;

@@ -314,6 +314,8 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
       // Experiments (binpick trial, sweep, reproduce).
       {"experiment: no such file", trial + "missing.yaml", "missing.yaml", "no such experiment file", nullptr},
       {"experiment: a misspelt key", trial + "e.yaml", "e.yaml", "repeets", experiment("repeets: 3\n")},
+      {"experiment: a key that is a mapping (found by fuzz_experiment)", trial + "e.yaml", "e.yaml",
+       "a key must be a name, got a mapping", experiment("? {limits: 1}\n: 2\n")},
       {"experiment: a value out of range", trial + "e.yaml", "e.yaml", "max_consecutive_failures",
        experiment("limits: {max_consecutive_failures: 0}\n")},
       {"experiment: malformed YAML", trial + "e.yaml", "e.yaml", "malformed YAML",
