@@ -2,10 +2,11 @@
 # Fuzzing the parsers of outside bytes (libFuzzer, ASan + UBSan; issue 13).
 #
 #   tools/fuzz.sh TARGET SECONDS [RUNS]
-#                                  a long run of one target (fuzz_rtde, fuzz_rtde_server, fuzz_urscript,
-#                                  fuzz_depth_stream, fuzz_cell_file, fuzz_replies,
+#                                  a long run of one target (fuzz_rtde, fuzz_rtde_server, fuzz_line_servers,
+#                                  fuzz_urscript, fuzz_depth_stream, fuzz_cell_file, fuzz_replies,
 #                                  fuzz_depth_file, fuzz_camera_yaml, fuzz_plan_config,
-#                                  fuzz_experiment, fuzz_mesh_import); it stops after
+#                                  fuzz_experiment, fuzz_sweep_files, fuzz_mesh_import,
+#                                  fuzz_catalog); it stops after
 #                                  SECONDS or after RUNS executions, whichever comes first
 #   tools/fuzz.sh --ci [SECONDS]   every target: its regression inputs once, then
 #                                  SECONDS (default 10) of fuzzing each; what .ci/run does
@@ -21,9 +22,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
-targets=(fuzz_rtde fuzz_rtde_server fuzz_urscript fuzz_depth_stream fuzz_cell_file fuzz_replies fuzz_depth_file fuzz_camera_yaml fuzz_plan_config
-         fuzz_experiment fuzz_mesh_import)
+usage() { sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; }
+targets=(fuzz_rtde fuzz_rtde_server fuzz_line_servers fuzz_urscript fuzz_depth_stream fuzz_cell_file fuzz_replies fuzz_depth_file
+         fuzz_camera_yaml fuzz_plan_config fuzz_experiment fuzz_sweep_files fuzz_mesh_import fuzz_catalog)
 
 ci=0
 if [ "${1:-}" = "--ci" ]; then
