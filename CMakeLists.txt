@@ -47,6 +47,15 @@ if(BINPICK_SANITIZE)
   endif()
   add_link_options(-fsanitize=${BINPICK_SANITIZE})
 endif()
+# binpick_sanitized_program(TARGET): in a sanitized build, the program runs
+# OpenCV's parallel_for_ on the calling thread, not on oneTBB's workers
+# (tests/sanitize/opencv_serial.cpp says why); nothing otherwise.
+function(binpick_sanitized_program target)
+  if(BINPICK_SANITIZE)
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/sanitize/opencv_serial.cpp)
+    target_link_libraries(${target} PRIVATE opencv_core)
+  endif()
+endfunction()
 
 # Warnings for every binpick target, errors only when asked.
 add_library(binpick_warnings INTERFACE)

@@ -142,3 +142,6 @@ target_compile_definitions(binpick-driver PRIVATE BINPICK_SOURCE_DIR="${PROJECT_
 # binpick::experiments for the experiment files (it brings the simulation
 # along: the experiment's scene part; see README, the virtual cell).
 target_link_libraries(binpick-driver PRIVATE binpick::driver binpick::io binpick::experiments CLI11::CLI11 binpick_warnings)
+foreach(program binpick binpick_full binpick-driver)
+  binpick_sanitized_program(${program})
+endforeach()
