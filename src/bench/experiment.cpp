@@ -40,21 +40,19 @@ void check_keys(const std::string& file, const std::string& where, const YAML::N
                 const std::set<std::string>& allowed) {
   if (!node.IsMap()) fail(file, where, node, "expected a mapping, got " + io::detail::describe_node(node));
   for (const auto& kv : node) {
-    // (YAML allows a mapping, a sequence or null as a key: "? {a: 1}: 2".)
-    if (!kv.first.IsScalar())
-      fail(file, where.empty() ? "the top level" : where, kv.first,
-           "a key must be a name, got " + io::detail::describe_node(kv.first));
-    const std::string key = kv.first.Scalar();
-    if (!allowed.count(key)) {
+    // (YAML allows a mapping, a sequence or null as a key, "? {a: 1}: 2":
+    // key_name refuses them; found by fuzz_experiment.)
+    const std::string dotted = io::detail::key_name(file, where, kv.first);
+    if (!allowed.count(kv.first.Scalar())) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail(file, (where.empty() ? "" : where + ".") + key, kv.first, "unknown key (expected one of: " + list + ")");
+      fail(file, dotted, kv.first, "unknown key (expected one of: " + list + ")");
     }
   }
 }
 
 bool to_bool(const std::string& file, const std::string& key, const YAML::Node& node) {
-  const std::string v = node.IsScalar() ? node.Scalar() : "";
+  const std::string v = node.IsDefined() && node.IsScalar() ? node.Scalar() : "";
   if (v == "true") return true;
   if (v == "false") return false;
   fail(file, key, node, "expected true or false, got " + io::detail::describe_node(node));

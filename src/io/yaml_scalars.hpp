@@ -38,8 +38,15 @@ inline std::string format_double(double v) {
   return buffer;
 }
 
+// A key missing from a const mapping reads as an *invalid* node in yaml-cpp:
+// IsDefined() is false and Type(), IsScalar() and Mark() throw
+// YAML::InvalidNode. Every helper here asks IsDefined() first, so a missing
+// key reads as "nothing" (found by fuzz_experiment: a `paper:` row without
+// its "mt" escaped as YAML::InvalidNode).
+
 /// " (line N)" for messages, empty when yaml-cpp knows no position.
 inline std::string yaml_line(const YAML::Node& node) {
+  if (!node.IsDefined()) return {};
   const YAML::Mark mark = node.Mark();
   if (mark.is_null() || mark.line < 0) return {};
   return " (line " + std::to_string(mark.line + 1) + ")";
@@ -47,6 +54,7 @@ inline std::string yaml_line(const YAML::Node& node) {
 
 /// What a node holds, for "expected X, got Y" messages.
 inline std::string describe_node(const YAML::Node& node) {
+  if (!node.IsDefined()) return "nothing";
   switch (node.Type()) {
     case YAML::NodeType::Undefined:
       return "nothing";
@@ -77,7 +85,9 @@ inline std::string yaml_error_text(const YAML::Exception& e) {
 }
 
 /// True for an unquoted scalar (a quoted "5" is a string, not a number).
-inline bool is_plain_scalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() != "!"; }
+inline bool is_plain_scalar(const YAML::Node& node) {
+  return node.IsDefined() && node.IsScalar() && node.Tag() != "!";
+}
 
 /// A YAML float: decimal or exponent notation, or .nan / .inf / -.inf.
 /// Non-finite values are returned as such; the caller decides.
@@ -150,14 +160,14 @@ inline int to_int(const std::string& file, const std::string& key, const YAML::N
 /// A string (plain or quoted scalar).
 inline std::string to_string_value(const std::string& file, const std::string& key,
                                    const YAML::Node& node) {
-  if (!node.IsScalar()) fail(file, key, node, "expected a string, got " + describe_node(node));
+  if (!node.IsDefined() || !node.IsScalar()) fail(file, key, node, "expected a string, got " + describe_node(node));
   return node.Scalar();
 }
 
 /// The key of a mapping entry as a string; a non-scalar key is an error.
 inline std::string key_name(const std::string& file, const std::string& parent,
                             const YAML::Node& key) {
-  if (!key.IsScalar()) {
+  if (!key.IsDefined() || !key.IsScalar()) {
     fail(file, parent.empty() ? std::string("(top level)") : parent, key,
          "mapping keys must be strings, got " + describe_node(key));
   }
