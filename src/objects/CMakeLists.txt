@@ -11,7 +11,8 @@ add_library(binpick_objects
   mesh.cpp
   catalog.cpp
   import.cpp
-  ply_header.cpp)
+  ply_header.cpp
+  glb_header.cpp)
 add_library(binpick::objects ALIAS binpick_objects)
 set_target_properties(binpick_objects PROPERTIES OUTPUT_NAME binpick_objects EXPORT_NAME objects)
 target_include_directories(binpick_objects PUBLIC

@@ -19,6 +19,7 @@
 #include <assimp/scene.h>
 #include <hacdHACD.h>
 
+#include "binpick/objects/glb_header.hpp"
 #include "binpick/objects/ply_header.hpp"
 
 namespace binpick::objects {
@@ -404,12 +405,13 @@ ImportResult import_mesh(const std::string& path, const ImportOptions& o) {
   const std::string bytes = read_bytes(path);
   // assimp reads any file starting with "ply" (any case) as a PLY, whatever
   // its extension (fuzz_mesh_import found its endless loop in a ".gltf").
-  if (lower(bytes.substr(0, 3)) == "ply") {
-    try {
-      (void)read_ply_header(bytes);
-    } catch (const std::invalid_argument& e) {
-      fail(path, e.what());
-    }
+  // The same for binary glTF: any file starting with "glTF" (its 1.8 GB
+  // allocation for a 618-byte file was found in a ".glb").
+  try {
+    if (lower(bytes.substr(0, 3)) == "ply") (void)read_ply_header(bytes);
+    if (bytes.compare(0, kGlbMagic.size(), kGlbMagic) == 0) (void)read_glb_header(bytes);
+  } catch (const std::invalid_argument& e) {
+    fail(path, e.what());
   }
   Mesh raw = read_any(path);
   r.source_triangles = static_cast<int>(raw.triangles.size());

@@ -1,6 +1,7 @@
 find_package(mujoco 2.2 REQUIRED)  # imported targets are directory-scoped
 
-add_executable(objects_tests mesh_test.cpp catalog_test.cpp mujoco_objects_test.cpp ply_header_test.cpp)
+add_executable(objects_tests mesh_test.cpp catalog_test.cpp mujoco_objects_test.cpp ply_header_test.cpp
+                             glb_header_test.cpp)
 target_link_libraries(objects_tests PRIVATE binpick::objects mujoco::mujoco
                       GTest::gtest GTest::gtest_main binpick_warnings)
 target_compile_definitions(objects_tests PRIVATE BINPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -300,6 +300,12 @@ TEST_F(Import, BadMeshesAreErrorsNamingTheFile) {
   EXPECT_NE(error_of("no_end.gltf", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n0\n")
                 .find("PLY header line 5: data before end_header"),
             std::string::npos);
+  // Binary glTF headers too (glb_header.hpp), whatever the extension: a JSON
+  // chunk claiming 1.8 GB in a short file (assimp allocated it).
+  const std::string huge_chunk = std::string("glTF\x02\0\0\0\x16\0\0\0\0\x3c\x61\x6d", 16) + "JSON{}";
+  EXPECT_NE(error_of("huge_chunk.glb", huge_chunk).find("claims 1835088896 bytes, but only 2 follow it"),
+            std::string::npos);
+  EXPECT_NE(error_of("huge_chunk.obj", huge_chunk).find("GLB chunk 0"), std::string::npos);
   // Polygons are triangulated by binpick (a fan), no longer by assimp.
   const bo::ImportResult quads = bo::import_mesh(write("quads.obj", "v 0 0 0\nv 0.04 0 0\nv 0.04 0.04 0\nv 0 0.04 0\n"
                                                      "v 0 0 0.04\nv 0.04 0 0.04\nv 0.04 0.04 0.04\nv 0 0.04 0.04\n"
