@@ -1,8 +1,9 @@
 #include "binpick/objects/glb_header.hpp"
 
-#include <cstdio>
 #include <stdexcept>
 #include <string>
+
+#include "shown.hpp"
 
 namespace binpick::objects {
 
@@ -16,20 +17,11 @@ std::uint32_t u32(std::string_view file, std::uint64_t at) {
   return v;
 }
 
-// A chunk type as four characters, bytes outside printable ASCII as \xNN.
+// A chunk type as its four characters (bytes outside printable ASCII as \xNN).
 std::string type_name(std::uint32_t type) {
   std::string s;
-  for (int i = 0; i < 4; ++i) {
-    const unsigned c = (type >> (8 * i)) & 0xffu;
-    if (c >= 0x20 && c < 0x7f) {
-      s += static_cast<char>(c);
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", c);
-      s += hex;
-    }
-  }
-  return s;
+  for (int i = 0; i < 4; ++i) s += static_cast<char>((type >> (8 * i)) & 0xffu);
+  return detail::shown(s);
 }
 
 [[noreturn]] void bad(const std::string& what) { throw std::invalid_argument("GLB " + what); }

@@ -1,26 +1,14 @@
 #include "binpick/objects/ply_header.hpp"
 
-#include <cstdio>
 #include <stdexcept>
+
+#include "shown.hpp"
 
 namespace binpick::objects {
 
 namespace {
 
-// A word as it may be shown in a message: bytes outside printable ASCII as \xNN.
-std::string shown(std::string_view word) {
-  std::string s;
-  for (unsigned char c : word) {
-    if (c >= 0x20 && c < 0x7f) {
-      s += static_cast<char>(c);
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", c);
-      s += hex;
-    }
-  }
-  return s;
-}
+using detail::shown;
 
 std::vector<std::string_view> words(std::string_view line) {
   std::vector<std::string_view> out;
