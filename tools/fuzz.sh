@@ -6,7 +6,7 @@
 #                                  fuzz_urscript, fuzz_depth_stream, fuzz_cell_file, fuzz_replies,
 #                                  fuzz_depth_file, fuzz_camera_yaml, fuzz_plan_config,
 #                                  fuzz_experiment, fuzz_sweep_files, fuzz_mesh_import,
-#                                  fuzz_catalog); it stops after
+#                                  fuzz_catalog, fuzz_urdf); it stops after
 #                                  SECONDS or after RUNS executions, whichever comes first
 #   tools/fuzz.sh --ci [SECONDS]   every target: its regression inputs once, then
 #                                  SECONDS (default 10) of fuzzing each; what .ci/run does
@@ -24,7 +24,8 @@ cd "$(dirname "$0")/.."
 
 usage() { sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; }
 targets=(fuzz_rtde fuzz_rtde_server fuzz_line_servers fuzz_urscript fuzz_depth_stream fuzz_cell_file fuzz_replies fuzz_depth_file
-         fuzz_camera_yaml fuzz_plan_config fuzz_experiment fuzz_sweep_files fuzz_mesh_import fuzz_catalog)
+         fuzz_camera_yaml fuzz_plan_config fuzz_experiment fuzz_sweep_files fuzz_mesh_import fuzz_catalog
+         fuzz_urdf)
 
 ci=0
 if [ "${1:-}" = "--ci" ]; then

@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 namespace binpick::robot {
@@ -74,15 +76,45 @@ ArmModel ArmModel::from_urdf_file(const std::string& path, const std::string& ba
   return from_urdf_string(text.str(), path, base, tip);
 }
 
+namespace {
+
+// urdfdom says why it refuses a URDF through console_bridge, whose default
+// handler prints each reason and its source line to stderr: several lines
+// before binpick's own. While urdfdom parses, a handler of ours keeps the
+// first error for binpick's one-line message and prints nothing.
+class FirstError final : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first.empty()) first = text;
+  }
+  std::string first;
+};
+
+// The parse, with `errors` as console_bridge's (process-wide) handler.
+urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, FirstError& errors) {
+  static std::mutex handler_mutex;
+  std::lock_guard<std::mutex> lock(handler_mutex);
+  struct Restore {
+    console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
+    ~Restore() { console_bridge::useOutputHandler(previous); }
+  } restore;
+  console_bridge::useOutputHandler(&errors);
+  return urdf::parseURDF(xml);
+}
+
+}  // namespace
+
 ArmModel ArmModel::from_urdf_string(const std::string& xml, const std::string& source,
                                     const std::string& base, const std::string& tip) {
   urdf::ModelInterfaceSharedPtr urdf_model;
+  FirstError errors;
   try {
-    urdf_model = urdf::parseURDF(xml);
+    urdf_model = parse_urdf(xml, errors);
   } catch (const std::exception& e) {
     fail(source, std::string("not a valid URDF: ") + e.what());
   }
-  if (!urdf_model) fail(source, "not a valid URDF (malformed XML or URDF; urdfdom logs why)");
+  if (!urdf_model)
+    fail(source, "not a valid URDF: " + (errors.first.empty() ? std::string("malformed XML or URDF") : errors.first));
 
   const urdf::LinkConstSharedPtr base_link = urdf_model->getLink(base);
   if (!base_link) fail(source, "no link named '" + base + "'");

@@ -297,7 +297,7 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
        mesh("tiny.ply", shapes::ply_ascii(shapes::box({0.004, 0.004, 0.004})))},
       {"mesh: an STL cut short", import + "corrupt.stl", "corrupt.stl", "cannot read",
        mesh("corrupt.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0\n")},
-      {"mesh: a GLB that is not glTF", import + "junk.glb", "junk.glb", "cannot read",
+      {"mesh: a GLB that is not glTF", import + "junk.glb", "junk.glb", "GLB header claims",
        mesh("junk.glb", std::string("glTF\x02\x00\x00\x00garbage", 15))},
       {"mesh: a PLY header without end_header", import + "open.ply", "open.ply", "end_header",
        mesh("open.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n0\n")},
@@ -353,6 +353,13 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
        [](const fs::path& d) { put(d, "cell.yaml", replaced(cell_file(), "rtde_port:", "rtde_prot:")); }},
       {"cell: a value out of range", "binpick-driver check cell.yaml", "cell.yaml", "speed_m_s",
        [](const fs::path& d) { put(d, "cell.yaml", replaced(cell_file(), "speed_m_s: 0.15", "speed_m_s: 0.5")); }},
+      {"urdf: a revolute joint without limits (urdfdom's own log lines are kept out)",
+       "binpick-driver check cell.yaml --urdf arm.urdf", "arm.urdf",
+       "not a valid URDF: Joint [j] is of type REVOLUTE but it does not specify limits", [](const fs::path& d) {
+         put(d, "cell.yaml", cell_file());
+         put(d, "arm.urdf", std::string("<robot name=\"arm\"><link name=\"a\"/><link name=\"b\"/><joint name=\"j\" "
+                                        "type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/></joint></robot>"));
+       }},
       // Sweeps and reports.
       {"sweep: a grid value of the wrong type", "binpick sweep --out out --experiment table1_1_clutter_red_11 --grid k.max=many",
        "k.max", "", nullptr},

@@ -1,10 +1,11 @@
-// libFuzzer target: the virtual cell's line servers reading what a client
+// libFuzzer target: the virtual cell's text servers reading what a client
 // sends — the UR dashboard server (port 29999), the Robotiq URCap socket
-// (63352) and the depth-frame server — through their LineServer (line ends,
-// lines longer than the limit, the greeting) and their command parsers. The
-// input's first byte picks the server (0: dashboard, 1: Robotiq, 2: depth, 3:
-// a depth server whose camera fails); the rest is one client's whole stream
-// over loopback TCP. One server of each kind for the whole run, in front of
+// (63352) and the depth-frame server through their LineServer (line ends,
+// lines longer than the limit, the greeting) and their command parsers, and
+// the secondary interface (30002) splitting URScript into programs, each
+// parsed as the virtual cell does. The input's first byte picks the server
+// (0: dashboard, 1: Robotiq, 2: depth, 3: a depth server whose camera fails,
+// 4: secondary); the rest is one client's whole stream over loopback TCP. One server of each kind for the whole run, in front of
 // backends that follow what they are told; each input starts the backends
 // from the same state. A server must answer or drop the client, never crash,
 // leak or hang (5 s without a byte or a close is a finding).
@@ -14,7 +15,9 @@
 
 #include "binpick/serve/dashboard_server.hpp"
 #include "binpick/serve/depth_server.hpp"
+#include "binpick/driver/urscript.hpp"
 #include "binpick/serve/robotiq_server.hpp"
+#include "binpick/serve/secondary_server.hpp"
 #include "loopback_client.hpp"
 
 namespace {
@@ -78,10 +81,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static serve::DepthServer depth([] { return binpick::DepthImage(kHeight, kWidth, 0.75f); }, kWidth, kHeight, 0);
   static serve::DepthServer failing([]() -> binpick::DepthImage { throw std::runtime_error("no frame"); }, kWidth,
                                     kHeight, 0);
+  // (The virtual cell refuses a script parse_script refuses: std::invalid_argument.)
+  static serve::SecondaryServer secondary([](const std::string& script) {
+    try {
+      (void)binpick::driver::urscript::parse_script(script);
+    } catch (const std::invalid_argument&) {
+    }
+  });
   if (size == 0) return 0;
   controller.reset();
   fingers.reset();
-  const std::uint16_t ports[] = {dashboard.port(), robotiq.port(), depth.port(), failing.port()};
-  binpick::fuzz::send_as_client(ports[data[0] % 4], data + 1, size - 1);
+  const std::uint16_t ports[] = {dashboard.port(), robotiq.port(), depth.port(), failing.port(), secondary.port()};
+  binpick::fuzz::send_as_client(ports[data[0] % 5], data + 1, size - 1);
   return 0;
 }

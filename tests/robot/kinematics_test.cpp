@@ -275,6 +275,16 @@ TEST_F(BadUrdf, MalformedXml) {
                "not a valid URDF");
 }
 
+// urdfdom's reason is the message's, and nothing else is printed (its own
+// handler printed every reason and its source line to stderr).
+TEST_F(BadUrdf, UrdfdomsReasonIsInTheMessageAndNotOnStderr) {
+  testing::internal::CaptureStderr();
+  expect_error(write("nolimits.urdf", "<robot name=\"arm\"><link name=\"a\"/><link name=\"b\"/><joint name=\"j\" "
+                                      "type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/></joint></robot>"),
+               "not a valid URDF: Joint [j] is of type REVOLUTE but it does not specify limits");
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+}
+
 TEST_F(BadUrdf, NotAUrdf) {
   expect_error(write("other.xml", "<?xml version=\"1.0\"?><scene><box/></scene>"),
                "not a valid URDF");
