@@ -34,7 +34,7 @@ std::string slurp(const fs::path& path) {
 json parse_json(const fs::path& path) {
   try {
     return json::parse(slurp(path));
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e999 (found by fuzz_sweep_files)
     throw io::InputError(path.string(), std::string("not JSON: ") + e.what());
   }
 }

@@ -115,6 +115,18 @@ ArmModel ArmModel::from_urdf_string(const std::string& xml, const std::string& s
   }
   if (!urdf_model)
     fail(source, "not a valid URDF: " + (errors.first.empty() ? std::string("malformed XML or URDF") : errors.first));
+  // urdfdom links each link to its children by shared_ptr; a joint whose
+  // child is its own parent (or any loop) makes a cycle that would outlive
+  // the model (found by fuzz_urdf). Cut every link's child lists on the way out.
+  struct CutTree {
+    const urdf::ModelInterface& model;
+    ~CutTree() {
+      for (const auto& [name, link] : model.links_) {
+        link->child_links.clear();
+        link->child_joints.clear();
+      }
+    }
+  } cut_tree{*urdf_model};
 
   const urdf::LinkConstSharedPtr base_link = urdf_model->getLink(base);
   if (!base_link) fail(source, "no link named '" + base + "'");
@@ -127,6 +139,7 @@ ArmModel ArmModel::from_urdf_string(const std::string& xml, const std::string& s
     const urdf::JointConstSharedPtr joint = link->parent_joint;
     const urdf::LinkConstSharedPtr parent = link->getParent();
     if (!joint || !parent) fail(source, "link '" + tip + "' is not below link '" + base + "'");
+    if (chain.size() >= urdf_model->links_.size()) fail(source, "the links above '" + tip + "' form a loop");
     chain.push_back(joint);
     link = parent;
   }

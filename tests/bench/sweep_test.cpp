@@ -258,6 +258,15 @@ TEST_F(SweepDir, StartingAfreshDropsTheOldRunsAndBadFilesAreNamed) {
   } catch (const io::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("broken__gdi__r0000.json"), std::string::npos) << e.what();
   }
+  // A number past a double's range is a refusal naming the file too (it was
+  // nlohmann's out_of_range, past the catch; found by fuzz_sweep_files).
+  std::ofstream(dir_ / "a" / "runs" / "broken__gdi__r0000.json") << "{\"experiment\": 1e999}";
+  try {
+    bench::finished_runs(dir("a"));
+    FAIL() << "read a record holding 1e999";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken__gdi__r0000.json: not JSON"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(bench::open_sweep(dir("nowhere")), io::InputError);
   std::ofstream(dir_ / "a" / "sweep.json") << "{}";
   EXPECT_THROW(bench::open_sweep(dir("a")), io::InputError);

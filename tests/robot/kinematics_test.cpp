@@ -285,6 +285,25 @@ TEST_F(BadUrdf, UrdfdomsReasonIsInTheMessageAndNotOnStderr) {
   EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
 }
 
+// Found by fuzz_urdf (tests/fuzz/regressions/urdf/joint_whose_child_is_its_parent_leaks):
+// urdfdom's shared_ptr tree of a URDF with a loop outlived the model (a leak
+// under ASan); and a loop above the tip would have been walked for ever.
+TEST_F(BadUrdf, LoopsAreNeitherLeakedNorWalkedForEver) {
+  const auto joint = [](const std::string& name, const std::string& parent, const std::string& child) {
+    return "<joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" + child +
+           "\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
+  };
+  const std::string links = "<link name=\"base_link\"/><link name=\"a\"/><link name=\"tool0\"/><link name=\"y\"/>";
+  // tool0 and y each the other's parent, apart from the tree under base_link.
+  expect_error(write("loop.urdf", "<robot name=\"arm\">" + links + joint("j0", "base_link", "a") +
+                                      joint("j1", "tool0", "y") + joint("j2", "y", "tool0") + "</robot>"),
+               "the links above 'tool0' form a loop");
+  // A joint whose child is its parent.
+  expect_error(write("self.urdf", "<robot name=\"arm\">" + links + joint("j0", "base_link", "a") +
+                                      joint("j1", "a", "tool0") + joint("j2", "y", "y") + "</robot>"),
+               "6-joint arm is needed");
+}
+
 TEST_F(BadUrdf, NotAUrdf) {
   expect_error(write("other.xml", "<?xml version=\"1.0\"?><scene><box/></scene>"),
                "not a valid URDF");
