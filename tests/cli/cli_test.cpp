@@ -286,7 +286,7 @@ TEST_F(Cli, ImportRejectsBadMeshesAndOptionsAndWritesNothing) {
       {path("big.obj"), "big.obj", "too large"},
       {path("tiny.ply"), "tiny.ply", "too small"},
       {path("corrupt.stl"), "corrupt.stl", "cannot read"},
-      {path("junk.glb"), "junk.glb", "cannot read"},
+      {path("junk.glb"), "junk.glb", "GLB file of 5 bytes"},
       {path("missing.obj"), "missing.obj", "no such file"},
       {path("good.obj") + " --mass -0.5", "good.obj", "mass"},
       {path("good.obj") + " --density 0", "good.obj", "density"},
