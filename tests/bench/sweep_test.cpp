@@ -251,22 +251,20 @@ TEST_F(SweepDir, StartingAfreshDropsTheOldRunsAndBadFilesAreNamed) {
   EXPECT_EQ(bench::finished_runs(dir("a")).size(), 1u);
   bench::start_sweep(dir("a"), sweep_);
   EXPECT_TRUE(bench::finished_runs(dir("a")).empty());
-  std::ofstream(dir_ / "a" / "runs" / "broken__gdi__r0000.json") << "{\"experiment\": ";
-  try {
-    bench::finished_runs(dir("a"));
-    FAIL() << "read a broken record";
-  } catch (const io::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("broken__gdi__r0000.json"), std::string::npos) << e.what();
-  }
+  // The refusal of a record holding `text`, or "read it" when there is none.
+  const auto refusal_of = [&](const std::string& text) -> std::string {
+    std::ofstream(dir_ / "a" / "runs" / "broken__gdi__r0000.json") << text;
+    try {
+      bench::finished_runs(dir("a"));
+    } catch (const io::InputError& e) {
+      return e.what();
+    }
+    return "read it";
+  };
+  EXPECT_NE(refusal_of("{\"experiment\": ").find("broken__gdi__r0000.json"), std::string::npos);
   // A number past a double's range is a refusal naming the file too (it was
   // nlohmann's out_of_range, past the catch; found by fuzz_sweep_files).
-  std::ofstream(dir_ / "a" / "runs" / "broken__gdi__r0000.json") << "{\"experiment\": 1e999}";
-  try {
-    bench::finished_runs(dir("a"));
-    FAIL() << "read a record holding 1e999";
-  } catch (const io::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("broken__gdi__r0000.json: not JSON"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(refusal_of("{\"experiment\": 1e999}").find("broken__gdi__r0000.json: not JSON"), std::string::npos);
   EXPECT_THROW(bench::open_sweep(dir("nowhere")), io::InputError);
   std::ofstream(dir_ / "a" / "sweep.json") << "{}";
   EXPECT_THROW(bench::open_sweep(dir("a")), io::InputError);
