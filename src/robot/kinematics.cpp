@@ -1,6 +1,7 @@
 #include "binpick/robot/kinematics.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -90,6 +91,39 @@ class FirstError final : public console_bridge::OutputHandler {
   std::string first;
 };
 
+/// Where `text` stops being well-formed UTF-8 (RFC 3629), or npos. A NUL
+/// byte counts too: XML has none.
+std::size_t first_bad_utf8(const std::string& text) {
+  const auto byte = [&text](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char lead = byte(i);
+    std::size_t length = 0;
+    unsigned char low = 0x80, high = 0xBF;  // the range of the second byte
+    if (lead >= 0x01 && lead <= 0x7F) {
+      length = 1;
+    } else if (lead >= 0xC2 && lead <= 0xDF) {
+      length = 2;
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
+      length = 3;
+      if (lead == 0xE0) low = 0xA0;   // no overlong forms
+      if (lead == 0xED) high = 0x9F;  // no surrogates
+    } else if (lead >= 0xF0 && lead <= 0xF4) {
+      length = 4;
+      if (lead == 0xF0) low = 0x90;
+      if (lead == 0xF4) high = 0x8F;  // nothing past U+10FFFF
+    } else {
+      return i;
+    }
+    if (i + length > text.size()) return i;
+    for (std::size_t k = 1; k < length; ++k) {
+      const unsigned char c = byte(i + k);
+      if (c < (k == 1 ? low : 0x80) || c > (k == 1 ? high : 0xBF)) return i;
+    }
+    i += length;
+  }
+  return std::string::npos;
+}
+
 // The parse, with `errors` as console_bridge's (process-wide) handler.
 urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, FirstError& errors) {
   static std::mutex handler_mutex;
@@ -106,6 +140,16 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& xml, FirstError& err
 
 ArmModel ArmModel::from_urdf_string(const std::string& xml, const std::string& source,
                                     const std::string& base, const std::string& tip) {
+  // TinyXML, under urdfdom, steps over a UTF-8 sequence by its lead byte's
+  // length, so a lead byte at the very end reads past the text (found by
+  // fuzz_urdf: heap-buffer-overflow in TiXmlBase::ReadName). What it is given
+  // is checked first.
+  if (const std::size_t bad = first_bad_utf8(xml); bad != std::string::npos) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(xml[bad]));
+    fail(source, std::string("not UTF-8 text: byte ") + hex + " at offset " + std::to_string(bad) +
+                     " (save the URDF as UTF-8)");
+  }
   urdf::ModelInterfaceSharedPtr urdf_model;
   FirstError errors;
   try {

@@ -304,6 +304,26 @@ TEST_F(BadUrdf, LoopsAreNeitherLeakedNorWalkedForEver) {
                "6-joint arm is needed");
 }
 
+// Found by fuzz_urdf (tests/fuzz/regressions/urdf/utf8_lead_byte_at_the_end_overreads):
+// TinyXML read past the end of a text ending in a UTF-8 lead byte. Text that
+// is not UTF-8 is refused before it is parsed, saying where.
+TEST_F(BadUrdf, TextThatIsNotUtf8IsRefusedSayingWhere) {
+  const std::string good = read_text(BINPICK_UR5_URDF);
+  expect_error(write("lead_at_end.urdf", good + "\xC9\xC9\xC9"), "not UTF-8 text: byte 0xC9 at offset " +
+                                                                      std::to_string(good.size()));
+  expect_error(write("latin1.urdf", "<robot name=\"caf\xE9\"/>"), "byte 0xE9 at offset 16");
+  expect_error(write("nul.urdf", std::string("<robot name=\"a\"/>\0<x/>", 22)), "byte 0x00 at offset 17");
+  expect_error(write("overlong.urdf", "<robot name=\"\xC0\xAF\"/>"), "byte 0xC0");
+  expect_error(write("surrogate.urdf", "<robot name=\"\xED\xA0\x80\"/>"), "byte 0xED");
+  // Well-formed multi-byte text is not refused for its encoding.
+  try {
+    (void)ArmModel::from_urdf_string("<robot name=\"caf\xC3\xA9 \xE2\x80\x94 \xF0\x9F\xA4\x96\"/>", "utf8");
+    ADD_FAILURE() << "a URDF without links was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).find("UTF-8"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(BadUrdf, NotAUrdf) {
   expect_error(write("other.xml", "<?xml version=\"1.0\"?><scene><box/></scene>"),
                "not a valid URDF");
