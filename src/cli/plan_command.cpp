@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
 #include <spdlog/spdlog.h>
 
 #include "binpick/core/planner.hpp"
@@ -69,6 +70,8 @@ struct PlanOptions {
   std::uint64_t seed = 0;
   double depth_unit_m = 0.001;
   double noise_sigma_m = 0.0;
+  std::string mask_file;  // task-space mask or segmentation image ("" = none)
+  int mask_grow_px = 0;
   std::string out = "out/plan";
   bool no_pictures = false;  // grasps.json only: a script planning frame after frame
 };
@@ -84,13 +87,18 @@ int run_plan(const PlanOptions& o, const std::string& command) {
       config.gdi.score = o.gdi_score == "free_fraction" ? GdiScore::kFreeFraction : GdiScore::kMaxDeviation;
 
     PlanInput input;
-    io::Provenance prov{"binpick", kVersion, kGitCommit, command, o.seed, "", ""};
+    io::Provenance prov{"binpick", kVersion, kGitCommit, command, o.seed, "", "", ""};
     std::optional<SceneInput> builtin;
+    std::string camera_note;
     if (!o.depth_file.empty()) {
-      input.camera = io::read_camera_yaml(o.intrinsics_file);
       input.depth = io::read_depth(o.depth_file, io::DepthReadOptions{o.depth_unit_m});
+      const io::CameraFile camera = io::read_camera(o.intrinsics_file, input.depth.size());
+      input.camera = camera.camera;
+      // Logged once every input has been read: bad input gets one line.
+      camera_note = "read " + o.intrinsics_file + " as " + io::to_string(camera.layout) +
+                    (camera.layout == io::CameraLayout::kMatrixText ? " (image size from the depth image)" : "");
       prov.depth_source = o.depth_file;
-      prov.camera_source = o.intrinsics_file;
+      prov.camera_source = o.intrinsics_file + " (" + io::to_string(camera.layout) + ")";
     } else {
       builtin = render_builtin(o.scene, o.noise_sigma_m, o.seed);
       input.camera = builtin->scene.camera;
@@ -102,6 +110,14 @@ int run_plan(const PlanOptions& o, const std::string& command) {
                    builtin->scene.shapes.size(), o.noise_sigma_m);
     }
     if (file.roi) input.roi = *file.roi;
+    if (!o.mask_file.empty()) {
+      input.roi.mask = io::read_mask(o.mask_file);
+      if (o.mask_grow_px > 0) {
+        const int d = 2 * o.mask_grow_px + 1;
+        cv::dilate(input.roi.mask, input.roi.mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, {d, d}));
+      }
+      prov.mask_source = o.mask_file;
+    }
 
     PlanResult result;
     try {
@@ -110,11 +126,13 @@ int run_plan(const PlanOptions& o, const std::string& command) {
       // The size check and the region check involve more than one file.
       std::string files = o.depth_file.empty() ? "built-in scene" : o.depth_file + " and " + o.intrinsics_file;
       if (file.roi) files += " (roi from " + o.config_file + ")";
+      if (!o.mask_file.empty()) files += " (mask " + o.mask_file + ")";
       throw io::InputError(files, e.what());
     }
     if (result.status == PlanStatus::kInvalidInput) {
       throw io::InputError(o.depth_file.empty() ? "built-in scene" : o.depth_file, result.reason);
     }
+    if (!camera_note.empty()) spdlog::info("{}", camera_note);
 
     // Outputs, written together.
     io::OutputSet out;
@@ -192,11 +210,13 @@ void add_plan_command(CLI::App& app, const std::string& command, std::function<i
   sub->set_version_flag("--version", std::string("binpick ") + kVersion);
   auto* depth = sub->add_option("--depth", o->depth_file,
                                 "Depth image: 16-bit PNG (integer units, see --depth-unit), 32-bit float "
-                                "TIFF (metres) or .npy (float32 metres or uint16 units)");
+                                "TIFF (metres) or .npy of shape (H, W) or (H, W, 1): float32/float64 metres "
+                                "or uint16 units");
   depth->check(CLI::ExistingFile);
   auto* intr = sub->add_option("--intrinsics", o->intrinsics_file,
-                               "Camera YAML in the ROS camera_info layout (image_width, image_height, "
-                               "camera_matrix; optional X_world_camera)");
+                               "Camera intrinsics: ROS camera_info YAML (.yaml; optional X_world_camera), "
+                               "perception/gqcnn JSON (.json, .intr: fx, fy, cx, cy, width, height) or a "
+                               "3 x 3 matrix as text (.txt; the image size is the depth's)");
   intr->check(CLI::ExistingFile);
   depth->needs(intr);
   intr->needs(depth);
@@ -216,8 +236,19 @@ void add_plan_command(CLI::App& app, const std::string& command, std::function<i
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   sub->add_option("--depth-unit", o->depth_unit_m,
-                  "Metres per count in 16-bit PNG / uint16 .npy depth (Kinect: 0.001)")
+                  "Metres per count in 16-bit PNG / uint16 .npy depth (Kinect: 0.001; 0.1 mm: 0.0001)")
       ->check(CLI::Range(1e-6, 1.0))
+      ->capture_default_str();
+  auto* mask = sub->add_option("--mask", o->mask_file,
+                               "Task-space mask or segmentation image, the depth's size: 8/16-bit PNG or "
+                               ".npy (bool, uint8, uint16); non-zero pixels are inside (with the config's "
+                               "roi polygon, where both are)");
+  mask->check(CLI::ExistingFile)->needs(depth);
+  sub->add_option("--mask-grow", o->mask_grow_px,
+                  "Grow the mask by this many pixels: a segmentation image marks only the objects, and the "
+                  "background is fitted inside the region, so let in the floor around them [px]")
+      ->check(CLI::Range(0, 1000))
+      ->needs(mask)
       ->capture_default_str();
   sub->add_option("--scene", o->scene, "Built-in synthetic scene when no --depth is given: " + scene_names())
       ->check(CLI::IsMember(synth::builtin_scene_names()))

@@ -49,6 +49,13 @@ View make_view(const PlanInput& input) {
       x1 = std::max(x1, p.x);
       y1 = std::max(y1, p.y);
     }
+    if (input.roi.polygon.empty()) {  // a mask alone: its non-zero pixels' box
+      const cv::Rect box = cv::boundingRect(input.roi.mask);
+      x0 = box.x;
+      y0 = box.y;
+      x1 = box.x + box.width - 1;
+      y1 = box.y + box.height - 1;
+    }
     const double margin = 0.12 * std::max(x1 - x0, y1 - y0);
     crop = cv::Rect(cv::Point(cvFloor(x0 - margin), cvFloor(y0 - margin)),
                     cv::Point(cvCeil(x1 + margin), cvCeil(y1 + margin))) & image;
@@ -87,10 +94,18 @@ cv::Mat3b base_image(const cv::Mat3b& depth_colour, const View& v, double keep =
 }
 
 void draw_roi(cv::Mat3b& img, const View& v, const PlanInput& input) {
-  if (input.roi.is_whole_image()) return;
-  std::vector<cv::Point> pts;
-  for (const auto& p : input.roi.polygon) pts.push_back(v.map(p));
-  cv::polylines(img, pts, true, kWhite, 1, cv::LINE_AA);
+  if (!input.roi.polygon.empty()) {
+    std::vector<cv::Point> pts;
+    for (const auto& p : input.roi.polygon) pts.push_back(v.map(p));
+    cv::polylines(img, pts, true, kWhite, 1, cv::LINE_AA);
+  }
+  if (!input.roi.mask.empty()) {  // the mask's outlines, dotted apart from the polygon
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(input.roi.mask.clone(), contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
+    for (const auto& contour : contours) {
+      for (std::size_t i = 0; i < contour.size(); i += 3) cv::circle(img, v.map(contour[i]), 0, kWhite, -1);
+    }
+  }
 }
 
 void draw_line(cv::Mat3b& img, const View& v, const GripperLine& line, const cv::Scalar& colour) {

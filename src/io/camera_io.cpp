@@ -1,11 +1,19 @@
 #include "binpick/io/camera_io.hpp"
 
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -107,13 +115,226 @@ std::string matrix_yaml(const std::string& key, int rows, int cols,
   return s + "]\n";
 }
 
-}  // namespace
-
-CameraModel read_camera_yaml(const std::string& path) {
+/// Missing files and folders get their own messages, as each needs a different fix.
+void check_file(const std::string& path, const char* what) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (!fs::exists(status)) throw InputError(path, "file not found");
-  if (fs::is_directory(status)) throw InputError(path, "is a directory, not a camera YAML file");
+  if (fs::is_directory(status)) throw InputError(path, std::string("is a directory, not ") + what);
+}
+
+/// The largest intrinsics file read: camera files are a few hundred bytes.
+constexpr std::uintmax_t kMaxCameraFileBytes = 1 << 20;
+
+std::string read_text(const std::string& path) {
+  check_file(path, "a camera file");
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > kMaxCameraFileBytes) {
+    throw InputError(path, std::to_string(size) + " bytes, larger than any camera file (at most 1 MiB)");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "cannot open file for reading (" + std::string(std::strerror(errno)) + ")");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(path, "read error");
+  return text;
+}
+
+// ---- JSON intrinsics (perception / gqcnn) --------------------------------
+
+/// Keys of the object, refusing a key given twice (nlohmann keeps the last
+/// silently, which would hide which fx was meant).
+nlohmann::json parse_json_object(const std::string& path, const std::string& text) {
+  std::vector<std::set<std::string>> open_objects;
+  std::string duplicate;
+  const auto callback = [&](int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    if (event == Event::object_start) open_objects.emplace_back();
+    if (event == Event::object_end && !open_objects.empty()) open_objects.pop_back();
+    if (event == Event::key && !open_objects.empty() && parsed.is_string() &&
+        !open_objects.back().insert(parsed.get<std::string>()).second && duplicate.empty()) {
+      duplicate = parsed.get<std::string>();
+    }
+    return true;
+  };
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(text, callback);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path, std::string("malformed JSON intrinsics: ") + e.what());
+  }
+  if (!duplicate.empty()) throw InputError(path, "\"" + duplicate + "\": duplicate key");
+  if (!root.is_object()) {
+    throw InputError(path, std::string("expected a JSON object of intrinsics (fx, fy, cx, cy, width, height), got ") +
+                               root.type_name());
+  }
+  return root;
+}
+
+CameraModel read_intrinsics_json(const std::string& path, const std::string& text) {
+  const nlohmann::json root = parse_json_object(path, text);
+  static const std::set<std::string> known = {"fx", "fy", "cx", "cy", "width", "height", "skew", "frame", "K"};
+  std::map<std::string, const nlohmann::json*> fields;  // by the name without '_'
+  for (const auto& [key, value] : root.items()) {
+    const std::string name = !key.empty() && key[0] == '_' ? key.substr(1) : key;
+    if (known.count(name) == 0) {
+      throw InputError(path, "\"" + key + "\": unknown key (expected fx, fy, cx, cy, width, height, and "
+                             "optionally skew, frame, K; each with or without a leading '_')");
+    }
+    if (!fields.emplace(name, &value).second) {
+      throw InputError(path, "\"" + key + "\": given twice, with and without the leading '_'");
+    }
+  }
+  const auto number = [&](const std::string& name) {
+    const auto it = fields.find(name);
+    if (it == fields.end()) throw InputError(path, "\"" + name + "\": missing (required)");
+    const nlohmann::json& v = *it->second;
+    if (!v.is_number()) throw InputError(path, "\"" + name + "\": expected a number, got " + std::string(v.type_name()));
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) throw InputError(path, "\"" + name + "\": not a finite number");
+    return d;
+  };
+  const auto size = [&](const std::string& name) {
+    const double d = number(name);
+    if (d != std::floor(d) || d < 1 || d > 1e6) {
+      throw InputError(path, "\"" + name + "\": expected a whole number of pixels, 1 or more, got " + format_double(d));
+    }
+    return static_cast<int>(d);
+  };
+  CameraModel camera;
+  Intrinsics& K = camera.intrinsics;
+  K.fx = number("fx");
+  K.fy = number("fy");
+  K.cx = number("cx");
+  K.cy = number("cy");
+  K.width = size("width");
+  K.height = size("height");
+  if (fields.count("skew") != 0 && number("skew") != 0.0) {
+    throw InputError(path, "\"skew\": must be 0 (binpick's pinhole has no skew), got " + format_double(number("skew")));
+  }
+  if (const auto it = fields.find("frame"); it != fields.end() && !it->second->is_string()) {
+    throw InputError(path, "\"frame\": expected a string, got " + std::string(it->second->type_name()));
+  }
+  // "K" is perception's placeholder (it saves 0); binpick reads the scalars.
+  return camera;
+}
+
+// ---- a 3 x 3 matrix as text ----------------------------------------------
+
+CameraModel read_matrix_text(const std::string& path, const std::string& text,
+                             std::optional<cv::Size> image_size) {
+  std::vector<double> values;
+  std::istringstream lines(text);
+  std::string line;
+  int line_number = 0;
+  while (std::getline(lines, line)) {
+    ++line_number;
+    line = line.substr(0, line.find('#'));
+    for (char& c : line) {
+      if (c == ',' || c == '[' || c == ']' || c == ';') c = ' ';
+    }
+    std::istringstream tokens(line);
+    std::string token;
+    while (tokens >> token) {
+      double v = 0.0;
+      if (!detail::parse_yaml_double(token, v) || !std::isfinite(v)) {
+        throw InputError(path, "line " + std::to_string(line_number) + ": '" + token.substr(0, 40) +
+                                   "' is not a finite number");
+      }
+      values.push_back(v);
+    }
+  }
+  if (values.size() != 9) {
+    throw InputError(path, "expected the 9 numbers of a 3 x 3 camera matrix, got " + std::to_string(values.size()));
+  }
+  const struct {
+    int index;
+    double expected;
+  } fixed[] = {{1, 0.0}, {3, 0.0}, {6, 0.0}, {7, 0.0}, {8, 1.0}};
+  for (const auto& f : fixed) {
+    if (values[static_cast<std::size_t>(f.index)] != f.expected) {
+      throw InputError(path, "entry (" + std::to_string(f.index / 3 + 1) + ", " + std::to_string(f.index % 3 + 1) +
+                                 ") must be " + format_double(f.expected) +
+                                 " in [fx 0 cx; 0 fy cy; 0 0 1], got " +
+                                 format_double(values[static_cast<std::size_t>(f.index)]));
+    }
+  }
+  if (!image_size) {
+    throw InputError(path, "a 3 x 3 matrix holds no image size, and none was given (plan takes it from the depth image)");
+  }
+  CameraModel camera;
+  Intrinsics& K = camera.intrinsics;
+  K.fx = values[0];
+  K.cx = values[2];
+  K.fy = values[4];
+  K.cy = values[5];
+  K.width = image_size->width;
+  K.height = image_size->height;
+  return camera;
+}
+
+/// The layout a file's name, or else its text, says it is.
+CameraLayout layout_of(const std::string& path, const std::string& text) {
+  std::string extension = fs::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension == ".yaml" || extension == ".yml") return CameraLayout::kRosCameraInfo;
+  if (extension == ".json" || extension == ".intr") return CameraLayout::kIntrinsicsJson;
+  if (extension == ".txt") return CameraLayout::kMatrixText;
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && text[first] == '{' && text.find("fx\"") != std::string::npos) {
+    return CameraLayout::kIntrinsicsJson;
+  }
+  if (first != std::string::npos && text.find_first_not_of("0123456789+-.eE,;[] \t\r\n") == std::string::npos) {
+    return CameraLayout::kMatrixText;
+  }
+  return CameraLayout::kRosCameraInfo;
+}
+
+}  // namespace
+
+const char* to_string(CameraLayout layout) {
+  switch (layout) {
+    case CameraLayout::kRosCameraInfo:
+      return "ROS camera_info YAML";
+    case CameraLayout::kIntrinsicsJson:
+      return "perception/gqcnn intrinsics JSON";
+    case CameraLayout::kMatrixText:
+      return "3 x 3 matrix text";
+  }
+  return "?";
+}
+
+CameraFile read_camera(const std::string& path, std::optional<cv::Size> image_size) {
+  if (image_size && (image_size->width <= 0 || image_size->height <= 0)) {
+    throw std::invalid_argument("read_camera: image size must be positive");
+  }
+  CameraFile file;
+  const std::string text = read_text(path);
+  file.layout = layout_of(path, text);
+  try {
+    switch (file.layout) {
+      case CameraLayout::kRosCameraInfo:
+        file.camera = read_camera_yaml(path);
+        break;
+      case CameraLayout::kIntrinsicsJson:
+        file.camera = read_intrinsics_json(path, text);
+        break;
+      case CameraLayout::kMatrixText:
+        file.camera = read_matrix_text(path, text, image_size);
+        break;
+    }
+    file.camera.validate();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(path, std::string(e.what()) + " (read as " + to_string(file.layout) + ")");
+  } catch (const InputError& e) {
+    throw InputError(path, e.problem() + " (read as " + to_string(file.layout) + ")");
+  }
+  return file;
+}
+
+CameraModel read_camera_yaml(const std::string& path) {
+  check_file(path, "a camera YAML file");
 
   // const: operator[] on a non-const node would insert the keys it looks up.
   const YAML::Node root = [&path] {

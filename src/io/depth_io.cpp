@@ -270,13 +270,28 @@ std::string shape_string(const std::vector<long long>& shape) {
   return s + ")";
 }
 
-std::uint32_t read_le(const Bytes& bytes, std::size_t offset, int size) {
-  std::uint32_t v = 0;
+std::uint64_t read_le(const Bytes& bytes, std::size_t offset, int size) {
+  std::uint64_t v = 0;
   for (int i = size - 1; i >= 0; --i) v = (v << 8) | bytes[offset + static_cast<std::size_t>(i)];
   return v;
 }
 
-DepthImage read_npy(const std::string& path, const Bytes& bytes, double unit_m) {
+/// A .npy dtype binpick reads, and the matrix type it decodes to.
+struct NpyType {
+  const char* descr;
+  int cv_type;
+  std::size_t item_bytes;
+};
+constexpr NpyType kF4{"<f4", CV_32FC1, 4};
+constexpr NpyType kF8{"<f8", CV_64FC1, 8};
+constexpr NpyType kU2{"<u2", CV_16UC1, 2};
+constexpr NpyType kU1{"|u1", CV_8UC1, 1};
+constexpr NpyType kB1{"|b1", CV_8UC1, 1};
+
+/// The array of a .npy file: shape (H, W) or (H, W, 1), C order, one of
+/// `types` (`expected` describes them for the message).
+cv::Mat decode_npy(const std::string& path, const Bytes& bytes, const std::vector<NpyType>& types,
+                   const std::string& expected) {
   if (!starts_with(bytes, kNpyMagic, kNpyMagicSize)) {
     throw InputError(path, "not a .npy file: corrupt or wrong extension (no \\x93NUMPY magic)");
   }
@@ -304,20 +319,26 @@ DepthImage read_npy(const std::string& path, const Bytes& bytes, double unit_m) 
   data_offset += header_length;
   const NpyHeader header = NpyHeaderParser(path, text).parse();
 
-  const bool is_float = header.descr == "<f4";
-  const bool is_u16 = header.descr == "<u2";
-  if (!is_float && !is_u16) {
+  const NpyType* type = nullptr;
+  for (const NpyType& t : types) {
+    if (header.descr == t.descr) type = &t;
+  }
+  if (type == nullptr) {
     const bool big_endian = !header.descr.empty() && header.descr[0] == '>';
     throw InputError(path, std::string("unsupported dtype '") + header.descr + "'" +
-                               (big_endian ? " (big-endian)" : "") +
-                               ", expected '<f4' (float32 metres) or '<u2' (uint16 counts)");
+                               (big_endian ? " (big-endian)" : "") + ", expected " + expected);
   }
   if (header.fortran_order) {
     throw InputError(path, "fortran_order True (column-major) is not supported, save in C order");
   }
-  if (header.shape.size() != 2) {
-    throw InputError(path, "expected a 2-D array, got rank " + std::to_string(header.shape.size()) +
-                               " shape " + shape_string(header.shape));
+  // (H, W, 1) is how data sets that keep a channel axis save one channel.
+  const bool one_channel_axis = header.shape.size() == 3 && header.shape[2] == 1;
+  if (header.shape.size() != 2 && !one_channel_axis) {
+    const std::string channels =
+        header.shape.size() == 3 ? " (" + std::to_string(header.shape[2]) + " channels; one is read)" : "";
+    throw InputError(path, "expected a 2-D array (H, W) or (H, W, 1), got rank " +
+                               std::to_string(header.shape.size()) + " shape " + shape_string(header.shape) +
+                               channels);
   }
   const long long rows = header.shape[0];
   const long long cols = header.shape[1];
@@ -326,8 +347,7 @@ DepthImage read_npy(const std::string& path, const Bytes& bytes, double unit_m) 
   }
   if (const std::string big = detail::too_large(cols, rows); !big.empty())
     throw InputError(path, "shape " + shape_string(header.shape) + ": " + big);
-  const std::size_t item = is_float ? 4 : 2;
-  const std::size_t needed = static_cast<std::size_t>(rows * cols) * item;
+  const std::size_t needed = static_cast<std::size_t>(rows * cols) * type->item_bytes;
   const std::size_t available = bytes.size() - data_offset;
   if (available < needed) {
     throw InputError(path, "truncated .npy file: shape " + shape_string(header.shape) + " needs " +
@@ -339,28 +359,38 @@ DepthImage read_npy(const std::string& path, const Bytes& bytes, double unit_m) 
                                " unexpected bytes after the data");
   }
 
-  const int r = static_cast<int>(rows);
-  const int c = static_cast<int>(cols);
   // Assembled byte by byte so the result does not depend on host endianness.
-  if (is_float) {
-    DepthImage depth(r, c);
-    std::size_t at = data_offset;
-    for (int y = 0; y < r; ++y) {
-      float* row = depth[y];
-      for (int x = 0; x < c; ++x, at += 4) {
-        const std::uint32_t bits = read_le(bytes, at, 4);
-        std::memcpy(&row[x], &bits, sizeof bits);
+  cv::Mat m(static_cast<int>(rows), static_cast<int>(cols), type->cv_type);
+  const int item = static_cast<int>(type->item_bytes);
+  std::size_t at = data_offset;
+  for (int y = 0; y < m.rows; ++y) {
+    std::uint8_t* row = m.ptr<std::uint8_t>(y);
+    for (int x = 0; x < m.cols; ++x, at += type->item_bytes) {
+      const std::uint64_t bits = read_le(bytes, at, item);
+      if (item == 8) {
+        std::memcpy(row + 8 * x, &bits, 8);
+      } else if (item == 4) {
+        const auto v = static_cast<std::uint32_t>(bits);
+        std::memcpy(row + 4 * x, &v, 4);
+      } else if (item == 2) {
+        const auto v = static_cast<std::uint16_t>(bits);
+        std::memcpy(row + 2 * x, &v, 2);
+      } else {
+        row[x] = static_cast<std::uint8_t>(bits);
       }
     }
-    return depth;
   }
-  cv::Mat1w counts(r, c);
-  std::size_t at = data_offset;
-  for (int y = 0; y < r; ++y) {
-    std::uint16_t* row = counts[y];
-    for (int x = 0; x < c; ++x, at += 2) row[x] = static_cast<std::uint16_t>(read_le(bytes, at, 2));
-  }
-  return counts_to_metres(counts, unit_m);
+  return m;
+}
+
+DepthImage read_npy(const std::string& path, const Bytes& bytes, double unit_m) {
+  const cv::Mat m = decode_npy(path, bytes, {kF4, kF8, kU2},
+                               "'<f4' or '<f8' (float32/float64 metres) or '<u2' (uint16 counts)");
+  if (m.type() == CV_16UC1) return counts_to_metres(m, unit_m);
+  if (m.type() == CV_32FC1) return m;
+  DepthImage depth;
+  m.convertTo(depth, CV_32F);  // metres; past float's range becomes inf, refused as infinite
+  return depth;
 }
 
 }  // namespace
@@ -391,6 +421,31 @@ DepthImage read_depth(const std::string& path, const DepthReadOptions& options) 
   const std::string problem = depth_problem(summarize_depth(depth));
   if (!problem.empty()) throw InputError(path, "not usable as depth: " + problem);
   return depth;
+}
+
+cv::Mat1b read_mask(const std::string& path) {
+  const std::string extension = lower(fs::path(path).extension().string());
+  const Bytes bytes = read_file(path);
+  cv::Mat labels;
+  if (extension == ".png") {
+    static constexpr char kSignature[] = "\x89PNG\r\n\x1a\n";
+    if (!starts_with(bytes, kSignature, 8)) {
+      throw InputError(path, "not a PNG file: corrupt or wrong extension (no PNG signature)");
+    }
+    labels = detail::decode_png(path, bytes);
+    if (labels.channels() != 1) {
+      throw InputError(path, "not a mask: " + describe_type(labels) +
+                                 " PNG, expected one channel (8- or 16-bit, non-zero = inside)");
+    }
+  } else if (extension == ".npy") {
+    labels = decode_npy(path, bytes, {kB1, kU1, kU2}, "'|b1' (bool), '|u1' (uint8) or '<u2' (uint16 labels)");
+  } else {
+    throw InputError(path, "unknown extension '" + extension + "' for a mask, expected .png (8- or 16-bit) or .npy");
+  }
+  cv::Mat1b inside;
+  cv::compare(labels, 0, inside, cv::CMP_NE);
+  if (cv::countNonZero(inside) == 0) throw InputError(path, "mask has no non-zero pixel: nothing is inside");
+  return inside;
 }
 
 std::vector<std::uint8_t> encode_depth_png(const DepthImage& depth, double unit_m) {
@@ -424,12 +479,15 @@ std::vector<std::uint8_t> encode_depth_png(const DepthImage& depth, double unit_
 }
 
 std::vector<std::uint8_t> encode_npy(const cv::Mat& matrix) {
-  const bool is_float = matrix.type() == CV_32FC1;
-  if ((!is_float && matrix.type() != CV_16UC1) || matrix.dims != 2) {
-    throw std::invalid_argument(
-        "encode_npy: expected a 2-D float32 or uint16 single-channel matrix");
+  const NpyType* type = nullptr;
+  for (const NpyType* t : {&kF4, &kF8, &kU2, &kU1}) {
+    if (matrix.type() == t->cv_type) type = t;
   }
-  std::string header = std::string("{'descr': '") + (is_float ? "<f4" : "<u2") +
+  if (type == nullptr || matrix.dims != 2) {
+    throw std::invalid_argument(
+        "encode_npy: expected a 2-D float32, float64, uint16 or uint8 single-channel matrix");
+  }
+  std::string header = std::string("{'descr': '") + type->descr +
                        "', 'fortran_order': False, 'shape': (" + std::to_string(matrix.rows) +
                        ", " + std::to_string(matrix.cols) + "), }";
   // numpy pads with spaces and ends with '\n' so the data starts on a
@@ -438,9 +496,8 @@ std::vector<std::uint8_t> encode_npy(const cv::Mat& matrix) {
   header.append((64 - unpadded % 64) % 64, ' ');
   header += '\n';
 
-  const std::size_t item = is_float ? 4 : 2;
   Bytes bytes;
-  bytes.reserve(10 + header.size() + matrix.total() * item);
+  bytes.reserve(10 + header.size() + matrix.total() * type->item_bytes);
   bytes.insert(bytes.end(), kNpyMagic, kNpyMagic + kNpyMagicSize);
   bytes.push_back(1);  // format version 1.0: the header length fits in 16 bits
   bytes.push_back(0);
@@ -448,19 +505,25 @@ std::vector<std::uint8_t> encode_npy(const cv::Mat& matrix) {
   bytes.push_back(static_cast<std::uint8_t>(header.size() >> 8));
   bytes.insert(bytes.end(), header.begin(), header.end());
 
-  auto put = [&bytes](std::uint32_t v, std::size_t size) {
-    for (std::size_t i = 0; i < size; ++i) bytes.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
-  };
+  // Little-endian whatever the host: each item's bytes, least significant first.
   for (int r = 0; r < matrix.rows; ++r) {
+    const std::uint8_t* row = matrix.ptr<std::uint8_t>(r);
     for (int c = 0; c < matrix.cols; ++c) {
-      if (is_float) {
-        std::uint32_t bits = 0;
-        const float v = matrix.at<float>(r, c);
-        std::memcpy(&bits, &v, sizeof bits);
-        put(bits, 4);
+      std::uint64_t v = 0;
+      if (type->item_bytes == 8) {
+        std::memcpy(&v, row + 8 * c, 8);
+      } else if (type->item_bytes == 4) {
+        std::uint32_t w = 0;
+        std::memcpy(&w, row + 4 * c, 4);
+        v = w;
+      } else if (type->item_bytes == 2) {
+        std::uint16_t w = 0;
+        std::memcpy(&w, row + 2 * c, 2);
+        v = w;
       } else {
-        put(matrix.at<std::uint16_t>(r, c), 2);
+        v = row[c];
       }
+      for (std::size_t i = 0; i < type->item_bytes; ++i) bytes.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
     }
   }
   return bytes;

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include <opencv2/core.hpp>
 
 #include "binpick/io/config_io.hpp"
 #include "binpick/io/error.hpp"
@@ -51,12 +52,17 @@ json matrix4(const Eigen::Isometry3d& X) {
   return rows;
 }
 
-/// The task-space polygon in pixels, or "whole_image".
+/// The task-space polygon in pixels and the size of its mask, or "whole_image".
 json roi_json(const RegionOfInterest& roi) {
   if (roi.is_whole_image()) return "whole_image";
-  json polygon = json::array();
-  for (const auto& p : roi.polygon) polygon.push_back(json::array({number(p.x), number(p.y)}));
-  return {{"polygon", polygon}};
+  json out = json::object();
+  if (!roi.polygon.empty()) {
+    json polygon = json::array();
+    for (const auto& p : roi.polygon) polygon.push_back(json::array({number(p.x), number(p.y)}));
+    out["polygon"] = polygon;
+  }
+  if (!roi.mask.empty()) out["mask_pixels_inside"] = cv::countNonZero(roi.mask);
+  return out;
 }
 
 json grasp_json(const Grasp& g) {
@@ -209,7 +215,7 @@ json plan_result_json(const Provenance& provenance, const PlanConfig& config,
   const StageCounts& n = result.counts;
   json grasps = json::array();
   for (const Grasp& g : result.grasps) grasps.push_back(grasp_json(g));
-  return {
+  json out = {
       {"provenance",
        {{"tool", text(provenance.tool)},
         {"version", text(provenance.version)},
@@ -240,6 +246,8 @@ json plan_result_json(const Provenance& provenance, const PlanConfig& config,
         {"rejected_candidates", n.rejected_candidates}}},
       {"grasps", grasps},
   };
+  if (!provenance.mask_source.empty()) out["provenance"]["mask_source"] = text(provenance.mask_source);
+  return out;
 }
 
 void OutputSet::add(const std::string& relative_path, std::vector<std::uint8_t> bytes) {

@@ -23,6 +23,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "binpick/io/depth_io.hpp"
+#include "binpick/io/results_io.hpp"
 #include "cli/cli_fixture.hpp"
 #include "objects/test_meshes.hpp"
 
@@ -277,6 +278,36 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
              std::string("image_width: 640\nimage_height: 480\ncamera_matrix: {rows: 3, cols: 3, "
                          "data: [.nan, 0, 319.5, 0, 525, 239.5, 0, 0, 1]}\n"));
        }},
+      {"camera: JSON intrinsics with skew", "binpick plan --depth depth.png --intrinsics skew.intr --out out",
+       "skew.intr", "must be 0",
+       [](const fs::path& d) {
+         put(d, "depth.png", depth_png());
+         put(d, "skew.intr",
+             std::string(R"({"_fx": 525, "_fy": 525, "_cx": 319.5, "_cy": 239.5, "_width": 640, "_height": 480, )"
+                         R"("_skew": 0.5})"));
+       }},
+      {"camera: a 3 x 3 matrix with 8 numbers", "binpick plan --depth depth.png --intrinsics K.txt --out out",
+       "K.txt", "9 numbers",
+       [](const fs::path& d) {
+         put(d, "depth.png", depth_png());
+         put(d, "K.txt", std::string("525 0 319.5\n0 525 239.5\n0 0\n"));
+       }},
+      {"mask: another size than the depth", "binpick plan --depth depth.png --intrinsics camera.yaml --mask m.png --out out",
+       "m.png", "320 x 240",
+       [](const fs::path& d) {
+         camera(d);
+         put(d, "depth.png", depth_png());
+         const auto m = binpick::io::encode_png(cv::Mat1b(240, 320, uchar{1}));
+         put(d, "m.png", std::string(m.begin(), m.end()));
+       }},
+      {"mask: a colour image", "binpick plan --depth depth.png --intrinsics camera.yaml --mask m.png --out out",
+       "m.png", "one channel",
+       [](const fs::path& d) {
+         camera(d);
+         put(d, "depth.png", depth_png());
+         const auto m = binpick::io::encode_png(cv::Mat3b(480, 640, cv::Vec3b(0, 0, 255)));
+         put(d, "m.png", std::string(m.begin(), m.end()));
+       }},
       {"config: no such file", "binpick plan --config nope.yaml --out out", "nope.yaml", "not exist", nullptr},
       {"config: a value out of range", "binpick plan --config margin.yaml --out out", "margin.yaml",
        "filter.depth_margin_m",
@@ -359,6 +390,11 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
          put(d, "cell.yaml", cell_file());
          put(d, "arm.urdf", std::string("<robot name=\"arm\"><link name=\"a\"/><link name=\"b\"/><joint name=\"j\" "
                                         "type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/></joint></robot>"));
+       }},
+      {"urdf: text that is not UTF-8", "binpick-driver check cell.yaml --urdf latin1.urdf", "latin1.urdf",
+       "not UTF-8 text: byte 0xE9 at offset 16", [](const fs::path& d) {
+         put(d, "cell.yaml", cell_file());
+         put(d, "latin1.urdf", std::string("<robot name=\"caf\xE9\"/>"));
        }},
       // Sweeps and reports.
       {"sweep: a grid value of the wrong type", "binpick sweep --out out --experiment table1_1_clutter_red_11 --grid k.max=many",

@@ -2,9 +2,11 @@
 // message naming the file, and no output left behind on bad input.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -14,8 +16,10 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "binpick/core/roi.hpp"
 #include "binpick/io/camera_io.hpp"
 #include "binpick/io/depth_io.hpp"
+#include "binpick/io/results_io.hpp"
 #include "binpick/objects/catalog.hpp"
 #include "binpick/sim/synthetic_scene.hpp"
 #include "cli/cli_fixture.hpp"
@@ -93,6 +97,146 @@ TEST_F(Cli, SceneFilesPlanLikeTheBuiltInScene) {
   EXPECT_EQ(json["provenance"]["depth_source"], path("box/depth.png"));
   // The box stands 3 cm tall at the world origin.
   EXPECT_NEAR(json["grasps"][0]["centre_world_m"][2].get<double>(), 0.03, 0.006);
+}
+
+/// A .npy of `m` with shape (H, W, 1), as data sets that keep a channel axis
+/// write one channel (encode_npy writes (H, W)).
+std::vector<std::uint8_t> npy_with_channel_axis(const cv::Mat& m, const std::string& descr) {
+  std::string header = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': (" + std::to_string(m.rows) +
+                       ", " + std::to_string(m.cols) + ", 1), }";
+  header.append((64 - (10 + header.size() + 1) % 64) % 64, ' ');
+  header += '\n';
+  std::vector<std::uint8_t> out = {0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0, static_cast<std::uint8_t>(header.size()), 0};
+  // back_inserter: GCC 12 misreads vector::insert of a range here (-Warray-bounds).
+  std::copy(header.begin(), header.end(), std::back_inserter(out));
+  const auto* data = m.ptr<std::uint8_t>(0);  // continuous; the test hosts are little-endian
+  std::copy(data, data + m.total() * m.elemSize(), std::back_inserter(out));
+  return out;
+}
+
+/// What a grasp is in the image and the camera frame (the world frame
+/// depends on whether the intrinsics file carries a pose).
+nlohmann::json grasps_in_camera(const std::string& grasps_json) {
+  nlohmann::json out = nlohmann::json::array();
+  const nlohmann::json result = nlohmann::json::parse(grasps_json);
+  for (const auto& g : result["grasps"]) {
+    out.push_back({g["centre_px"], g["theta_deg"], g["score"], g["centre_camera_m"]});
+  }
+  return out;
+}
+
+// Issue 14: the depth, intrinsics and mask formats users bring, each planned
+// on the same box scene as its 16-bit PNG + camera_info + polygon config:
+// the same grasps.
+TEST_F(Cli, PlansOnEveryDepthIntrinsicsAndMaskFormat) {
+  ASSERT_EQ(run("scene --name box --out " + path("box")).code, 0);
+  const std::string reference_args =
+      " --config " + path("box/plan.yaml") + " --seed 3 --no-pictures --out ";
+  const Outcome ref = run("plan --depth " + path("box/depth.png") + " --intrinsics " + path("box/camera.yaml") +
+                          reference_args + path("ref"));
+  ASSERT_EQ(ref.code, 0) << ref.err;
+  const nlohmann::json expected = grasps_in_camera(slurp(path("ref/grasps.json")));
+  ASSERT_FALSE(expected.empty());
+
+  const binpick::DepthImage depth = binpick::io::read_depth(path("box/depth.png"));
+  cv::Mat1w mm;
+  depth.convertTo(mm, CV_16U, 1000.0);
+  cv::Mat1w tenth_mm;
+  depth.convertTo(tenth_mm, CV_16U, 10000.0);
+  cv::Mat1d metres64;
+  depth.convertTo(metres64, CV_64F);
+  write("tenth_mm.png", binpick::io::encode_depth_png(depth, 0.0001));
+  std::vector<std::uint8_t> tiff;
+  ASSERT_TRUE(cv::imencode(".tiff", depth, tiff));
+  write("metres.tiff", tiff);
+  write("f4.npy", binpick::io::encode_npy(depth));
+  write("f8_hw1.npy", npy_with_channel_axis(metres64, "<f8"));
+  write("u2_hw1.npy", npy_with_channel_axis(mm, "<u2"));
+  const binpick::Intrinsics& K = binpick::io::read_camera_yaml(path("box/camera.yaml")).intrinsics;
+  write("camera.intr", "{\"_fx\": " + std::to_string(K.fx) + ", \"_fy\": " + std::to_string(K.fy) +
+                           ", \"_cx\": " + std::to_string(K.cx) + ", \"_cy\": " + std::to_string(K.cy) +
+                           ", \"_width\": " + std::to_string(K.width) + ", \"_height\": " +
+                           std::to_string(K.height) + ", \"_skew\": 0.0, \"_K\": 0, \"_frame\": \"kinect\"}\n");
+  write("K.txt", std::to_string(K.fx) + " 0 " + std::to_string(K.cx) + "\n0 " + std::to_string(K.fy) + " " +
+                     std::to_string(K.cy) + "\n0 0 1\n");
+
+  const struct {
+    const char* name;
+    std::string args;
+    const char* layout;  ///< what the log says it read the intrinsics as
+  } variants[] = {
+      {"png_tenth_mm", "--depth " + path("tenth_mm.png") + " --depth-unit 0.0001 --intrinsics " + path("box/camera.yaml"),
+       "ROS camera_info YAML"},
+      {"tiff_metres", "--depth " + path("metres.tiff") + " --intrinsics " + path("box/camera.yaml"), "ROS camera_info"},
+      {"npy_f4", "--depth " + path("f4.npy") + " --intrinsics " + path("box/camera.yaml"), "ROS camera_info"},
+      {"npy_f8_hw1", "--depth " + path("f8_hw1.npy") + " --intrinsics " + path("box/camera.yaml"), "ROS camera_info"},
+      {"npy_u2_hw1", "--depth " + path("u2_hw1.npy") + " --intrinsics " + path("box/camera.yaml"), "ROS camera_info"},
+      {"intr_json", "--depth " + path("box/depth.png") + " --intrinsics " + path("camera.intr"),
+       "perception/gqcnn intrinsics JSON"},
+      {"matrix_text", "--depth " + path("box/depth.png") + " --intrinsics " + path("K.txt"),
+       "3 x 3 matrix text (image size from the depth image)"},
+  };
+  for (const auto& v : variants) {
+    SCOPED_TRACE(v.name);
+    const Outcome r = run("plan " + v.args + reference_args + path(v.name));
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find(v.layout), std::string::npos) << r.err;
+    const nlohmann::json got = grasps_in_camera(slurp(path(std::string(v.name) + "/grasps.json")));
+    ASSERT_EQ(got.size(), expected.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(got[i][0], expected[i][0]) << "grasp " << i;  // pixel centre
+      EXPECT_NEAR(got[i][2].get<double>(), expected[i][2].get<double>(), 1e-6) << "grasp " << i;  // score
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_NEAR(got[i][3][a].get<double>(), expected[i][3][a].get<double>(), 1e-6) << "grasp " << i;
+      }
+    }
+  }
+}
+
+// The same task-space as a mask image (8-bit PNG) instead of the config's
+// polygon gives the same grasps; a segmentation image of the box alone,
+// grown by --mask-grow so the floor is in, keeps the grasp on the box.
+TEST_F(Cli, AMaskOrSegmentationImageIsTheTaskSpace) {
+  ASSERT_EQ(run("scene --name box --out " + path("box")).code, 0);
+  const std::string common = " --depth " + path("box/depth.png") + " --intrinsics " + path("box/camera.yaml") +
+                             " --seed 3 --no-pictures --out ";
+  ASSERT_EQ(run("plan --config " + path("box/plan.yaml") + common + path("polygon")).code, 0);
+  const auto polygon = nlohmann::json::parse(slurp(path("polygon/grasps.json")));
+  std::vector<cv::Point2d> corners;
+  for (const auto& p : polygon["roi"]["polygon"]) corners.emplace_back(p[0].get<double>(), p[1].get<double>());
+  const binpick::DepthImage depth = binpick::io::read_depth(path("box/depth.png"));
+  const cv::Mat1b roi = binpick::make_roi_mask({corners}, depth.cols, depth.rows);
+  write("roi.png", binpick::io::encode_png(roi));
+
+  const Outcome r = run("plan --mask " + path("roi.png") + common + path("mask"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto masked = nlohmann::json::parse(slurp(path("mask/grasps.json")));
+  EXPECT_EQ(masked["grasps"], polygon["grasps"]);
+  EXPECT_EQ(masked["provenance"]["mask_source"], path("roi.png"));
+  EXPECT_EQ(masked["roi"]["mask_pixels_inside"], cv::countNonZero(roi));
+
+  // The box's own pixels (3 cm above the floor), as a segmentation image labels them.
+  double floor_m = 0;
+  cv::minMaxLoc(depth, nullptr, &floor_m);
+  cv::Mat1w labels(depth.size(), std::uint16_t{0});
+  cv::Mat1b box;
+  cv::compare(depth, floor_m - 0.01, box, cv::CMP_LT);
+  labels.setTo(5, box);
+  ASSERT_GT(cv::countNonZero(labels), 100);
+  write("labels.png", binpick::io::encode_png(labels));
+  const Outcome seg = run("plan --mask " + path("labels.png") + " --mask-grow 25" + common + path("seg"));
+  ASSERT_EQ(seg.code, 0) << seg.err;
+  const auto grasps = nlohmann::json::parse(slurp(path("seg/grasps.json")))["grasps"];
+  ASSERT_FALSE(grasps.empty());
+  EXPECT_NEAR(grasps[0]["centre_world_m"][2].get<double>(), 0.03, 0.006) << "the grasp is not on the box top";
+
+  // Bad masks: another size, and colour.
+  write("small.png", binpick::io::encode_png(cv::Mat1b(10, 10, uchar{1})));
+  expect_bad_input("plan --mask " + path("small.png") + common.substr(0, common.find(" --out")), path("small.png"),
+                   "roi mask is 10 x 10 px");
+  write("colour.png", binpick::io::encode_png(cv::Mat3b(depth.size(), cv::Vec3b(1, 1, 1))));
+  expect_bad_input("plan --mask " + path("colour.png") + common.substr(0, common.find(" --out")),
+                   path("colour.png"), "expected one channel");
 }
 
 TEST_F(Cli, SameSeedSameBytes) {

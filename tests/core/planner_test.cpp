@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include "binpick/sim/synthetic_scene.hpp"
 #include "core/test_depth.hpp"
@@ -81,6 +82,28 @@ TEST(Plan, SeparatedObjectsGetOneTopGraspEach) {
   }
   EXPECT_EQ(objects.size(), scene.shapes.size());
   EXPECT_EQ(objects.count(-1), 0u) << "a grasp on the floor";
+}
+
+// A segmentation image as the task-space: one object's pixels, grown so the
+// floor around it is in (the background is fitted inside the region), keep
+// every grasp on that object.
+TEST(Plan, AMaskKeepsTheGraspsInsideIt) {
+  const synth::Scene scene = synth::builtin_scene("separated");
+  const cv::Mat1i labels = synth::render(scene).labels;
+  PlanInput input = input_of(scene);
+  input.roi = {};
+  cv::Mat1b object;
+  cv::compare(labels, 0, object, cv::CMP_EQ);
+  cv::dilate(object, input.roi.mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, {31, 31}));
+  PlanConfig config;
+  config.top_n = 5;
+  const PlanResult r = plan(config, input, 0);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  for (const Grasp& g : r.grasps) {
+    EXPECT_EQ(labels(int(std::lround(g.centre_px.y)), int(std::lround(g.centre_px.x))), 0)
+        << "grasp " << g.rank << " off the masked object";
+  }
+  EXPECT_EQ(cv::countNonZero(r.stages.roi_mask), cv::countNonZero(input.roi.mask));
 }
 
 // Stage 5 alone on clusters given from outside (the simulation's true

@@ -1,6 +1,6 @@
-// libFuzzer target: io::read_depth, the depth files users bring (16-bit PNG,
-// float TIFF, .npy). The input's first byte chooses the extension; the rest
-// is the file. A refusal is io::InputError naming the file; any other
+// libFuzzer target: io::read_depth and io::read_mask, the depth files and
+// masks users bring (16-bit PNG, float TIFF, .npy). The input's first byte
+// chooses the extension; the rest is the file. A refusal is io::InputError naming the file; any other
 // exception escapes and is a finding. A header that claims a huge image must
 // be refused before memory is allocated for it (libFuzzer's -rss_limit_mb
 // and malloc limit catch it).
@@ -19,6 +19,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const binpick::DepthImage depth = binpick::io::read_depth(path);
     (void)depth;
+  } catch (const binpick::io::InputError&) {
+  }
+  try {
+    (void)binpick::io::read_mask(path);  // the same bytes as a task-space mask
   } catch (const binpick::io::InputError&) {
   }
   return 0;

@@ -204,5 +204,137 @@ INSTANTIATE_TEST_SUITE_P(
                   "camera_name: expected a string"}),
     [](const ::testing::TestParamInfo<BadCamera>& param) { return std::string(param.param.name); });
 
+// ---- read_camera: the three layouts --------------------------------------
+
+const char* const kIntr =
+    R"({"_cy": 239.5, "_cx": 319.5, "_fy": 525.0, "_height": 480, "_fx": 525.0, "_width": 640, )"
+    R"("_skew": 0.0, "_K": 0, "_frame": "primesense_overhead"})";
+
+void expect_kinect(const CameraModel& camera, int width = 640, int height = 480) {
+  EXPECT_EQ(camera.intrinsics.width, width);
+  EXPECT_EQ(camera.intrinsics.height, height);
+  EXPECT_EQ(camera.intrinsics.fx, 525.0);
+  EXPECT_EQ(camera.intrinsics.fy, 525.0);
+  EXPECT_EQ(camera.intrinsics.cx, 319.5);
+  EXPECT_EQ(camera.intrinsics.cy, 239.5);
+  EXPECT_TRUE(camera.X_world_camera.matrix().isIdentity(0.0));
+}
+
+TEST(ReadCamera, EachLayoutByItsExtension) {
+  TempDir dir;
+  const CameraFile ros = read_camera(dir.write("kinect.yaml", ros_yaml()));
+  EXPECT_EQ(ros.layout, CameraLayout::kRosCameraInfo);
+  expect_kinect(ros.camera);
+
+  const CameraFile intr = read_camera(dir.write("primesense.intr", std::string(kIntr)));
+  EXPECT_EQ(intr.layout, CameraLayout::kIntrinsicsJson);
+  expect_kinect(intr.camera);
+  // Without the leading '_', and only the six required keys, as .json.
+  const CameraFile plain = read_camera(dir.write(
+      "plain.json",
+      std::string(R"({"fx": 525, "fy": 525, "cx": 319.5, "cy": 239.5, "width": 640, "height": 480})")));
+  EXPECT_EQ(plain.layout, CameraLayout::kIntrinsicsJson);
+  expect_kinect(plain.camera);
+
+  // numpy.savetxt's layout, and numpy's print with brackets and a comment.
+  const std::string savetxt =
+      "5.250000000000000000e+02 0.000000000000000000e+00 3.195000000000000000e+02\n"
+      "0.000000000000000000e+00 5.250000000000000000e+02 2.395000000000000000e+02\n"
+      "0.000000000000000000e+00 0.000000000000000000e+00 1.000000000000000000e+00\n";
+  const CameraFile text = read_camera(dir.write("K.txt", savetxt), cv::Size(640, 480));
+  EXPECT_EQ(text.layout, CameraLayout::kMatrixText);
+  expect_kinect(text.camera);
+  const CameraFile brackets = read_camera(
+      dir.write("K2.txt", std::string("# Kinect V1 depth\n[[525., 0., 319.5],\n [0., 525., 239.5],\n [0., 0., 1.]]\n")),
+      cv::Size(640, 480));
+  expect_kinect(brackets.camera);
+  EXPECT_EQ(std::string(to_string(CameraLayout::kMatrixText)), "3 x 3 matrix text");
+}
+
+TEST(ReadCamera, AnotherExtensionIsReadAsWhatItsTextLooksLike) {
+  TempDir dir;
+  EXPECT_EQ(read_camera(dir.write("camera.cam", ros_yaml())).layout, CameraLayout::kRosCameraInfo);
+  EXPECT_EQ(read_camera(dir.write("camera.cfg", std::string(kIntr))).layout, CameraLayout::kIntrinsicsJson);
+  EXPECT_EQ(read_camera(dir.write("camera.K", std::string("525 0 319.5\n0 525 239.5\n0 0 1\n")), cv::Size(640, 480))
+                .layout,
+            CameraLayout::kMatrixText);
+}
+
+TEST(ReadCamera, AMatrixTakesItsSizeFromTheDepthImageOrIsRefused) {
+  TempDir dir;
+  const std::string path = dir.write("K.txt", std::string("525 0 319.5\n0 525 239.5\n0 0 1\n"));
+  expect_kinect(read_camera(path, cv::Size(640, 480)).camera);
+  expect_input_error([&] { read_camera(path); }, path, "holds no image size");
+  // The principal point is checked against the size it was given.
+  expect_input_error([&] { read_camera(path, cv::Size(300, 200)); }, path, "(read as 3 x 3 matrix text)");
+}
+
+struct BadCameraFile {
+  const char* name;
+  std::string text;
+  const char* expected;
+};
+
+class MalformedCameraFile : public ::testing::TestWithParam<BadCameraFile> {};
+
+TEST_P(MalformedCameraFile, IsRefusedNamingFileLayoutAndProblem) {
+  TempDir dir;
+  const std::string path = dir.write(GetParam().name, GetParam().text);
+  expect_input_error([&] { read_camera(path, cv::Size(640, 480)); }, path, GetParam().expected);
+  expect_input_error([&] { read_camera(path, cv::Size(640, 480)); }, path, "(read as ");
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ReadCamera, MalformedCameraFile,
+    ::testing::Values(
+        BadCameraFile{"broken.json", R"({"fx": 525, "fy": )", "malformed JSON intrinsics"},
+        BadCameraFile{"list.json", "[525, 525]", "expected a JSON object"},
+        BadCameraFile{"no_fx.json", R"({"fy": 525, "cx": 319.5, "cy": 239.5, "width": 640, "height": 480})",
+                      "\"fx\": missing"},
+        BadCameraFile{"text_fx.json",
+                      R"({"fx": "525", "fy": 525, "cx": 319.5, "cy": 239.5, "width": 640, "height": 480})",
+                      "\"fx\": expected a number, got string"},
+        BadCameraFile{"width_fraction.json",
+                      R"({"fx": 525, "fy": 525, "cx": 319.5, "cy": 239.5, "width": 640.5, "height": 480})",
+                      "\"width\": expected a whole number"},
+        BadCameraFile{"skew.intr",
+                      R"({"fx": 525, "fy": 525, "cx": 319.5, "cy": 239.5, "width": 640, "height": 480, "skew": 1})",
+                      "\"skew\": must be 0"},
+        BadCameraFile{"unknown.json",
+                      R"({"fx": 525, "fy": 525, "cx": 319.5, "cy": 239.5, "width": 640, "height": 480, "fz": 1})",
+                      "\"fz\": unknown key"},
+        BadCameraFile{"duplicate.json",
+                      R"({"fx": 525, "fx": 600, "fy": 525, "cx": 319.5, "cy": 239.5, "width": 640, "height": 480})",
+                      "\"fx\": duplicate key"},
+        BadCameraFile{"both.json",
+                      R"({"fx": 525, "_fx": 525, "fy": 525, "cx": 319.5, "cy": 239.5, "width": 640, "height": 480})",
+                      "with and without the leading '_'"},
+        BadCameraFile{"frame.json",
+                      R"({"fx": 525, "fy": 525, "cx": 319.5, "cy": 239.5, "width": 640, "height": 480, "frame": 3})",
+                      "\"frame\": expected a string"},
+        BadCameraFile{"fx_zero.json",
+                      R"({"fx": 0, "fy": 525, "cx": 319.5, "cy": 239.5, "width": 640, "height": 480})",
+                      "fx"},
+        BadCameraFile{"eight.txt", "525 0 319.5\n0 525 239.5\n0 0\n", "expected the 9 numbers"},
+        BadCameraFile{"word.txt", "525 0 cx\n0 525 239.5\n0 0 1\n", "line 1: 'cx' is not a finite number"},
+        BadCameraFile{"nan.txt", "525 0 319.5\n0 525 .nan\n0 0 1\n", "is not a finite number"},
+        BadCameraFile{"skew.txt", "525 1 319.5\n0 525 239.5\n0 0 1\n", "entry (1, 2) must be 0"},
+        BadCameraFile{"last.txt", "525 0 319.5\n0 525 239.5\n0 0 2\n", "entry (3, 3) must be 1"},
+        BadCameraFile{"bad.yaml", "image_width: [640\n", "malformed YAML"}),
+    [](const ::testing::TestParamInfo<BadCameraFile>& param) {
+      std::string name = param.param.name;
+      for (char& c : name) {
+        if (c == '.') c = '_';
+      }
+      return name;
+    });
+
+TEST(ReadCamera, MissingFileAndFolderAreNamed) {
+  TempDir dir;
+  const std::string missing = dir.file("none.intr");
+  expect_input_error([&] { read_camera(missing); }, missing, "file not found");
+  expect_input_error([&] { read_camera(dir.path().string()); }, dir.path().string(), "is a directory");
+}
+
 }  // namespace
 }  // namespace binpick::io

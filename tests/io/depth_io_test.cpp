@@ -182,6 +182,95 @@ TEST(DepthIo, NpyUint16RoundTripWithUnit) {
   }
 }
 
+/// The data bytes of a little-endian array of `T` (the test hosts are little-endian,
+/// checked below).
+template <typename T>
+Bytes raw(const std::vector<T>& values) {
+  Bytes out(values.size() * sizeof(T));
+  std::memcpy(out.data(), values.data(), out.size());
+  return out;
+}
+
+TEST(DepthIo, NpyWithAChannelAxisAndFloat64AreRead) {
+  ASSERT_EQ(raw(std::vector<std::uint16_t>{1})[0], 1) << "these .npy fixtures assume a little-endian host";
+  TempDir dir;
+  // (H, W, 1) float32: as a data set that keeps a channel axis writes it.
+  const std::string hw1 = dir.write(
+      "hw1.npy", npy("{'descr': '<f4', 'fortran_order': False, 'shape': (2, 3, 1), }",
+                     raw(std::vector<float>{0.5f, 0.6f, 0.7f, 0.8f, 0.0f, 1.0f})));
+  const DepthImage a = read_depth(hw1);
+  ASSERT_EQ(a.rows, 2);
+  ASSERT_EQ(a.cols, 3);
+  EXPECT_EQ(a(0, 1), 0.6f);
+  EXPECT_EQ(a(1, 2), 1.0f);
+  // float64 metres, (H, W) and (H, W, 1).
+  const std::vector<double> metres = {0.5, 0.25, 0.0, 1.125};
+  for (const std::string shape : {"(2, 2)", "(2, 2, 1)"}) {
+    const std::string f8 = dir.write(
+        "f8.npy", npy("{'descr': '<f8', 'fortran_order': False, 'shape': " + shape + ", }", raw(metres)));
+    const DepthImage b = read_depth(f8);
+    ASSERT_EQ(b.rows, 2) << shape;
+    EXPECT_EQ(b(0, 0), 0.5f);
+    EXPECT_EQ(b(0, 1), 0.25f);
+    EXPECT_EQ(b(1, 0), 0.0f);
+    EXPECT_EQ(b(1, 1), 1.125f);
+  }
+  EXPECT_EQ(read_depth(dir.write("f8_encoded.npy", encode_npy(cv::Mat1d(1, 2, 0.75))))(0, 1), 0.75f);
+  // uint16 counts (H, W, 1) in 0.1 mm.
+  const std::string u2 = dir.write(
+      "u2.npy", npy("{'descr': '<u2', 'fortran_order': False, 'shape': (1, 2, 1), }",
+                    raw(std::vector<std::uint16_t>{12345, 0})));
+  EXPECT_FLOAT_EQ(read_depth(u2, DepthReadOptions{0.0001})(0, 0), 1.2345f);
+  // A float64 past float's range is refused as infinite, not read as a wrong number.
+  const std::string huge = dir.write(
+      "huge.npy", npy("{'descr': '<f8', 'fortran_order': False, 'shape': (1, 2), }", raw(std::vector<double>{1e300, 1})));
+  expect_input_error([&] { read_depth(huge); }, huge, "infinite");
+}
+
+TEST(DepthIo, MasksFromPngAndNpyAreNonZeroInside) {
+  TempDir dir;
+  cv::Mat1b mask8(3, 4, uchar{0});
+  mask8(1, 2) = 1;
+  mask8(2, 3) = 200;
+  cv::Mat1w labels16(3, 4, std::uint16_t{0});
+  labels16(0, 0) = 7;
+  labels16(2, 1) = 60000;
+  const auto inside = [](const cv::Mat1b& m) {
+    std::vector<int> at;
+    for (int i = 0; i < m.rows * m.cols; ++i) {
+      if (m(i / m.cols, i % m.cols) != 0) {
+        EXPECT_EQ(m(i / m.cols, i % m.cols), 255);
+        at.push_back(i);
+      }
+    }
+    return at;
+  };
+  EXPECT_EQ(inside(read_mask(dir.write("m8.png", encode(".png", mask8)))), (std::vector<int>{6, 11}));
+  EXPECT_EQ(inside(read_mask(dir.write("m16.png", encode(".png", labels16)))), (std::vector<int>{0, 9}));
+  EXPECT_EQ(inside(read_mask(dir.write("m.npy", encode_npy(mask8)))), (std::vector<int>{6, 11}));
+  const std::string bools = dir.write(
+      "b1.npy", npy("{'descr': '|b1', 'fortran_order': False, 'shape': (1, 3, 1), }", Bytes{0, 1, 1}));
+  EXPECT_EQ(inside(read_mask(bools)), (std::vector<int>{1, 2}));
+  const std::string u2 = dir.write("u2.npy", encode_npy(labels16));
+  EXPECT_EQ(inside(read_mask(u2)), (std::vector<int>{0, 9}));
+}
+
+TEST(DepthIo, BadMasksAreRefusedNamingTheFile) {
+  TempDir dir;
+  const std::string colour = dir.write("colour.png", encode(".png", cv::Mat3b(2, 2, cv::Vec3b(1, 2, 3))));
+  expect_input_error([&] { read_mask(colour); }, colour, "expected one channel");
+  const std::string empty = dir.write("empty.png", encode(".png", cv::Mat1b(2, 2, uchar{0})));
+  expect_input_error([&] { read_mask(empty); }, empty, "no non-zero pixel");
+  const std::string f4 = dir.write("f4.npy", encode_npy(cv::Mat1f(2, 2, 1.0f)));
+  expect_input_error([&] { read_mask(f4); }, f4, "dtype '<f4'");
+  const std::string tiff = dir.write("mask.tiff", encode(".tiff", cv::Mat1b(2, 2, uchar{1})));
+  expect_input_error([&] { read_mask(tiff); }, tiff, "unknown extension '.tiff'");
+  const std::string missing = dir.file("missing.png");
+  expect_input_error([&] { read_mask(missing); }, missing, "file not found");
+  const std::string junk = dir.write("junk.png", std::string("not a png"));
+  expect_input_error([&] { read_mask(junk); }, junk, "no PNG signature");
+}
+
 TEST(DepthIo, EncodeNpyHeaderIsAlignedAndC) {
   const Bytes bytes = encode_npy(cv::Mat1f(2, 3, 1.0f));
   ASSERT_GT(bytes.size(), 10u);
@@ -193,7 +282,7 @@ TEST(DepthIo, EncodeNpyHeaderIsAlignedAndC) {
   EXPECT_NE(text.find("'fortran_order': False"), std::string::npos) << text;
   EXPECT_NE(text.find("'shape': (2, 3)"), std::string::npos) << text;
   EXPECT_EQ(text.back(), '\n');
-  EXPECT_THROW(encode_npy(cv::Mat1b(2, 2)), std::invalid_argument);
+  EXPECT_THROW(encode_npy(cv::Mat1s(2, 2)), std::invalid_argument);
   EXPECT_THROW(encode_npy(cv::Mat2f(2, 2)), std::invalid_argument);
 }
 
@@ -373,10 +462,9 @@ TEST(DepthIo, ImpossibleAndAllInvalidDepth) {
 
 TEST(DepthIo, NpyWrongDtypeRankOrder) {
   TempDir dir;
-  const Bytes eight(8 * 4, 0);
-  const std::string f8 = dir.write(
-      "f8.npy", npy("{'descr': '<f8', 'fortran_order': False, 'shape': (2, 2), }", eight));
-  expect_input_error([&] { read_depth(f8); }, f8, "dtype '<f8'");
+  const std::string i4 = dir.write(
+      "i4.npy", npy("{'descr': '<i4', 'fortran_order': False, 'shape': (2, 2), }", Bytes(16, 0)));
+  expect_input_error([&] { read_depth(i4); }, i4, "dtype '<i4'");
   const std::string be = dir.write(
       "be.npy", npy("{'descr': '>f4', 'fortran_order': False, 'shape': (2, 2), }", Bytes(16, 0)));
   expect_input_error([&] { read_depth(be); }, be, "big-endian");
@@ -387,6 +475,9 @@ TEST(DepthIo, NpyWrongDtypeRankOrder) {
       "rank3.npy",
       npy("{'descr': '<f4', 'fortran_order': False, 'shape': (1, 2, 2), }", Bytes(16, 0)));
   expect_input_error([&] { read_depth(rank3); }, rank3, "rank 3");
+  const std::string rgb = dir.write(
+      "rgb.npy", npy("{'descr': '<f4', 'fortran_order': False, 'shape': (2, 2, 3), }", Bytes(48, 0)));
+  expect_input_error([&] { read_depth(rgb); }, rgb, "3 channels");
   const std::string rank1 = dir.write(
       "rank1.npy", npy("{'descr': '<f4', 'fortran_order': False, 'shape': (4,), }", Bytes(16, 0)));
   expect_input_error([&] { read_depth(rank1); }, rank1, "rank 1");

@@ -3,8 +3,11 @@
 //   .png          16-bit single channel, integer units (default 1 mm, the
 //                 Kinect / libfreenect convention; 0 = invalid)
 //   .tif / .tiff  32-bit float single channel, metres (0 or NaN = invalid)
-//   .npy          2-D float32 (metres) or uint16 (units as for PNG),
-//                 little-endian, C order
+//   .npy          float32 or float64 (metres) or uint16 (units as for PNG),
+//                 shape (H, W) or (H, W, 1), little-endian, C order
+//
+// and masks (a task-space drawn or segmented by the user) as 8- or 16-bit
+// single-channel PNG or .npy of bool, uint8 or uint16: non-zero is inside.
 #pragma once
 
 #include <cstdint>
@@ -31,11 +34,18 @@ struct DepthReadOptions {
 /// values, or holds no valid pixel.
 DepthImage read_depth(const std::string& path, const DepthReadOptions& options = {});
 
+/// Reads a mask: 255 where the file's pixel is non-zero, 0 elsewhere. Throws
+/// InputError naming the file when it is missing, unreadable, colour, of
+/// another dtype or rank, too large, or has no non-zero pixel. Its size is
+/// checked against the depth image's by the planner (RegionOfInterest).
+cv::Mat1b read_mask(const std::string& path);
+
 /// 16-bit PNG bytes of `depth` in `unit_m` counts (invalid -> 0). Throws
 /// std::invalid_argument when a depth does not fit in 16 bits.
 std::vector<std::uint8_t> encode_depth_png(const DepthImage& depth, double unit_m = 0.001);
 
-/// .npy bytes of a float32 or uint16 single-channel matrix.
+/// .npy bytes (shape (H, W)) of a float32, float64, uint16 or uint8
+/// single-channel matrix; throws std::invalid_argument for other types.
 std::vector<std::uint8_t> encode_npy(const cv::Mat& matrix);
 
 }  // namespace binpick::io

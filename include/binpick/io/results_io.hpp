@@ -22,6 +22,7 @@ struct Provenance {
   std::uint64_t seed = 0;
   std::string depth_source;   ///< file or built-in scene name
   std::string camera_source;  ///< file or built-in
+  std::string mask_source;    ///< the task-space mask's file; "" (and not written) when none
 };
 
 /// The plan as JSON: provenance, configuration, status and reason, per-stage
