@@ -72,12 +72,24 @@ target_link_libraries(binpick_io
   PUBLIC binpick::core nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp PNG::PNG TIFF::TIFF binpick_warnings)
 
+find_package(PkgConfig REQUIRED)
+# binpick::plot — bar charts (PNG and SVG) through PLplot, in-process
+# (Debian's libplplot-dev; its cairo and SVG drivers). Depends on nothing of
+# binpick's; binpick::experiments gives it the results' numbers.
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+add_library(binpick_plot plot/chart.cpp)
+add_library(binpick::plot ALIAS binpick_plot)
+target_include_directories(binpick_plot PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(binpick_plot PUBLIC opencv_core PRIVATE PkgConfig::PLPLOT opencv_imgproc binpick_warnings)
 # binpick::experiments — experiment files and the runner that plays them in
-# the simulated cell on every core (binpick::trial's loop over binpick::sim).
-add_library(binpick_experiments bench/experiment.cpp bench/sweep.cpp)
+# the simulated cell on every core (binpick::trial's loop over binpick::sim),
+# and the tables and plots of their results.
+add_library(binpick_experiments bench/experiment.cpp bench/sweep.cpp bench/charts.cpp)
 add_library(binpick::experiments ALIAS binpick_experiments)
 target_include_directories(binpick_experiments PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(binpick_experiments PUBLIC binpick::trial binpick::sim binpick::io
+target_link_libraries(binpick_experiments PUBLIC binpick::trial binpick::sim binpick::io binpick::plot
                       PRIVATE yaml-cpp opencv_core binpick_warnings)
 
 # binpick::driver — the real cell's adapters: the UR controller's RTDE,

@@ -34,8 +34,12 @@ binpick_add_test(sim_tests
   LIBS binpick::sim binpick::experiments binpick::driver opencv_imgproc)
 
 binpick_add_test(bench_tests
-  SOURCES bench/sweep_test.cpp
+  SOURCES bench/sweep_test.cpp bench/charts_test.cpp
   LIBS binpick::experiments)
+
+binpick_add_test(plot_tests
+  SOURCES plot/chart_test.cpp
+  LIBS binpick::plot opencv_core)
 
 add_subdirectory(cli)
 add_subdirectory(robot)

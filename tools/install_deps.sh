@@ -22,6 +22,9 @@ packages=(
   # Sweeps on Slurm: sbatch and squeue, and the daemons of the single-node
   # cluster that the test of `binpick sweep --slurm` starts (tools/slurm_local.sh).
   slurm-client slurmctld slurmd munge
+  # The results' plots: PLplot in-process, its SVG driver and its cairo one
+  # (PNG drawn into memory).
+  libplplot-dev plplot-driver-cairo
   # Fuzzing the parsers (tools/fuzz.sh): clang with libFuzzer and the sanitizers.
   clang-14 libclang-rt-14-dev
 )

@@ -9,7 +9,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "binpick/bench/charts.hpp"
 #include "binpick/io/error.hpp"
+#include "binpick/io/results_io.hpp"
+#include "binpick/plot/chart.hpp"
 #include "binpick/sim/trial_cell.hpp"
 #include "binpick/trial/record_json.hpp"
 #include "binpick/trial/report.hpp"
@@ -256,8 +259,9 @@ io::OutputSet report_files(const Sweep& sweep, const std::vector<trial::RunRecor
   prov.configuration = {{"experiments", config}};
 
   io::OutputSet out;
+  std::vector<trial::ExperimentSummaryInput> summaries;
+  std::vector<trial::IsolationInput> inputs;
   if (!sweep.experiments.empty()) {
-    std::vector<trial::ExperimentSummaryInput> summaries;
     for (const auto& e : sweep.experiments) {
       trial::ExperimentSummaryInput s;
       s.name = e.name;
@@ -278,7 +282,6 @@ io::OutputSet report_files(const Sweep& sweep, const std::vector<trial::RunRecor
   }
   if (!sweep.isolation.empty()) {
     const std::set<std::string> pool(sweep.pool.begin(), sweep.pool.end());
-    std::vector<trial::IsolationInput> inputs;
     for (const auto& e : sweep.isolation) {
       trial::IsolationInput in;
       in.object = e.scene.pool.front();
@@ -290,6 +293,11 @@ io::OutputSet report_files(const Sweep& sweep, const std::vector<trial::RunRecor
     }
     out.add("objects.md", trial::isolation_markdown(prov, inputs, kOracleTarget));
     out.add("objects_attempts.csv", trial::attempts_csv(prov, alone));
+  }
+  // The plots of the same numbers: PNG to look at, SVG to print or scale.
+  for (const NamedChart& c : result_charts(summaries, inputs)) {
+    out.add("plots/" + c.stem + ".png", io::encode_png(plot::render_image(c.chart, c.width_px, 620)));
+    out.add("plots/" + c.stem + ".svg", plot::render_svg(c.chart));
   }
   const json info = {{"tool", "binpick"},         {"version", sweep.version},
                      {"git_commit", sweep.git_commit}, {"command", sweep.command},

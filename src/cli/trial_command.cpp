@@ -88,6 +88,7 @@ class VideoRecorder {
     finished_ = true;
   }
   int frames() const { return frames_; }
+  const std::string& codec() const { return writer_->codec(); }
 
  private:
   std::string path_, tmp_;
@@ -270,9 +271,10 @@ int print_summary(const bench::Sweep& sweep, const std::vector<trial::RunRecord>
                 met, oracle.size(), 100 * bench::kOracleTarget, dir.c_str());
   }
   if (sweep.experiments.empty())
-    std::printf("wrote %s/objects.md, objects_attempts.csv and experiments.json\n", dir.c_str());
+    std::printf("wrote %s/objects.md, objects_attempts.csv, experiments.json and plots/\n", dir.c_str());
   else
-    std::printf("wrote %s/tables.md, gap.md, sweep.md, attempts.csv, attempts.jsonl, runs.csv, experiments.json%s and pictures/\n",
+    std::printf("wrote %s/tables.md, gap.md, sweep.md, attempts.csv, attempts.jsonl, runs.csv, experiments.json%s, "
+                "plots/ and pictures/\n",
                 dir.c_str(), sweep.isolation.empty() ? "" : ", objects.md, objects_attempts.csv");
   return errors;
 }
@@ -428,7 +430,8 @@ int execute(const bench::Sweep& sweep, const std::string& dir, bool fresh, const
   progress.finish();
   if (video) {
     video->finish();
-    spdlog::info("wrote {} ({} frames)", o.video, video->frames());
+    spdlog::info("wrote {} ({} frames, {}{})", o.video, video->frames(), video->codec(),
+                 video->codec() == "H.264" ? "" : ": OpenCV's FFmpeg here has no H.264 encoder");
   }
   if (!shard.whole()) {
     std::printf("shard %d/%d: %zu run(s) run, %zu finished before; when every shard is done: binpick report %s\n",

@@ -40,13 +40,16 @@ VideoFile::VideoFile(const std::string& path, double fps, int width, int height)
   std::string error;
   void* h = plugin(&error);
   if (!h) throw io::InputError(path, "cannot write videos: " + error);
-  auto open = reinterpret_cast<void* (*)(const char*, double, int, int, char*, int)>(::dlsym(h, "binpick_video_open"));
+  auto open = reinterpret_cast<void* (*)(const char*, double, int, int, char*, int, char*, int)>(
+      ::dlsym(h, "binpick_video_open"));
   write_ = reinterpret_cast<void (*)(void*, const unsigned char*, int, int, int)>(::dlsym(h, "binpick_video_write"));
   close_ = reinterpret_cast<void (*)(void*)>(::dlsym(h, "binpick_video_close"));
   if (!open || !write_ || !close_) throw io::InputError(path, "cannot write videos: libbinpick_video.so lacks its functions");
+  char codec[64] = "";
   char message[512] = "";
-  writer_ = open(path.c_str(), fps, width, height, message, sizeof message);
+  writer_ = open(path.c_str(), fps, width, height, codec, sizeof codec, message, sizeof message);
   if (!writer_) throw io::InputError(path, message);
+  codec_ = codec;
 }
 
 VideoFile::~VideoFile() { close(); }

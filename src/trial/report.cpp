@@ -1,6 +1,7 @@
 #include "binpick/trial/report.hpp"
 
 #include "binpick/trial/method.hpp"
+#include "binpick/trial/table_stats.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -366,11 +367,21 @@ std::string paper_table3(const std::string& planner) {
   return "";
 }
 
-std::string table3(const std::vector<ExperimentSummaryInput>& experiments) {
+/// Table III's rows: each planner's runs by arrangement, with the Table I/II
+/// fallback of the GDI and oracle forms.
+struct Table3Data {
   struct Row {
     PlannerRuns clutter, separated, both;
   };
+  std::vector<std::string> planners;
   std::map<std::string, Row> rows;
+  std::set<std::string> clutter_fallback, separated_fallback;
+};
+
+Table3Data table3_data(const std::vector<ExperimentSummaryInput>& experiments) {
+  using Row = Table3Data::Row;
+  Table3Data d;
+  std::map<std::string, Row>& rows = d.rows;
   std::vector<std::string> seen;
   std::map<std::string, Row> fallback;  // Table I/II runs of the GDI forms and the oracle
   for (const auto& e : experiments) {
@@ -398,32 +409,36 @@ std::string table3(const std::vector<ExperimentSummaryInput>& experiments) {
     into.objects.insert(into.objects.end(), from.objects.begin(), from.objects.end());
     into.errors += from.errors;
   };
-  std::set<std::string> clutter_fallback, separated_fallback;
   for (const auto& [planner, f] : fallback) {
     Row& row = rows[planner];
     if (total(row.clutter) == 0 && total(f.clutter) > 0) {
       row.clutter = f.clutter;
       merge(row.both, f.clutter);
-      clutter_fallback.insert(planner);
+      d.clutter_fallback.insert(planner);
     }
     if (total(row.separated) == 0 && total(f.separated) > 0) {
       row.separated = f.separated;
       merge(row.both, f.separated);
-      separated_fallback.insert(planner);
+      d.separated_fallback.insert(planner);
     }
   }
 
-  std::vector<std::string> planners = kBaselines;
-  for (const auto& p : ordered_planners(seen, kTable3Order)) add_unique(planners, p);
-  if (std::none_of(planners.begin(), planners.end(), is_gdi)) add_unique(planners, "gdi");
+  d.planners = kBaselines;
+  for (const auto& p : ordered_planners(seen, kTable3Order)) add_unique(d.planners, p);
+  if (std::none_of(d.planners.begin(), d.planners.end(), is_gdi)) add_unique(d.planners, "gdi");
+  return d;
+}
+
+std::string table3(const std::vector<ExperimentSummaryInput>& experiments) {
+  Table3Data d = table3_data(experiments);
   MdTable t({"Planner", "alpha clutter (%)", "alpha separated (%)", "GSR (%)", "DR (%)", "runs", "Paper (Table III)"},
             {false, true, true, true, true, true, false});
-  for (const auto& planner : planners) {
-    const Row& r = rows[planner];
+  for (const auto& planner : d.planners) {
+    const Table3Data::Row& r = d.rows[planner];
     std::string ac = ci_text(alpha_of(r.clutter), 2, 100.0);
     std::string as = ci_text(alpha_of(r.separated), 2, 100.0);
-    if (clutter_fallback.count(planner)) ac += " †";
-    if (separated_fallback.count(planner)) as += " †";
+    if (d.clutter_fallback.count(planner)) ac += " †";
+    if (d.separated_fallback.count(planner)) as += " †";
     std::string runs = std::to_string(r.both.metrics.size());
     if (r.both.errors > 0) runs += " (+" + std::to_string(r.both.errors) + " error)";
     t.add({planner, ac, as, ci_text(r.both.ci([](const RunMetrics& m) { return m.gsr; }), 2, 100.0),
@@ -440,23 +455,29 @@ std::string table3(const std::vector<ExperimentSummaryInput>& experiments) {
   return s;
 }
 
-std::string failure_table(const std::vector<ExperimentSummaryInput>& experiments) {
-  // (planner, arrangement) -> runs, attempts, count per outcome.
-  struct Counts {
-    int runs = 0;
-    int attempts = 0;
-    int not_trials = 0;      // plans with no executable grasp, not counted as trials
-    int landed_outside = 0;  // successes that bounced out of the drop box
-    std::map<Outcome, int> outcomes;
-  };
-  std::map<std::pair<std::string, std::string>, Counts> counts;
+/// The failure table's counts: (planner, arrangement) -> runs, attempts, count per outcome.
+struct OutcomeCounts {
+  int runs = 0;
+  int attempts = 0;
+  int not_trials = 0;      // plans with no executable grasp, not counted as trials
+  int landed_outside = 0;  // successes that bounced out of the drop box
+  std::map<Outcome, int> outcomes;
+};
+struct OutcomeData {
+  std::map<std::pair<std::string, std::string>, OutcomeCounts> counts;
+  std::vector<std::string> planners;      // in the table's order
+  std::vector<std::string> arrangements;  // clutter, separated, then others
+};
+
+OutcomeData outcome_data(const std::vector<ExperimentSummaryInput>& experiments) {
+  OutcomeData d;
   std::vector<std::string> planners_seen;
   std::vector<std::string> arrangements_seen;
   for (const auto& e : experiments) {
     add_unique(arrangements_seen, e.arrangement);
     for (const auto& run : e.runs) {
       add_unique(planners_seen, run.planner);
-      Counts& c = counts[{run.planner, e.arrangement}];
+      OutcomeCounts& c = d.counts[{run.planner, e.arrangement}];
       ++c.runs;
       for (const auto& a : run.attempts) {
         ++c.attempts;
@@ -466,8 +487,16 @@ std::string failure_table(const std::vector<ExperimentSummaryInput>& experiments
       }
     }
   }
+  d.planners = ordered_planners(planners_seen, kTable3Order);
+  d.arrangements = ordered_planners(arrangements_seen, {"clutter", "separated"});
+  return d;
+}
+
+std::string failure_table(const std::vector<ExperimentSummaryInput>& experiments) {
+  const OutcomeData d = outcome_data(experiments);
+  const auto& counts = d.counts;
   if (counts.empty()) return "_No runs._\n";
-  const std::vector<std::string> arrangements = ordered_planners(arrangements_seen, {"clutter", "separated"});
+  const std::vector<std::string>& arrangements = d.arrangements;
   std::vector<std::string> header = {"Planner", "Arrangement", "runs", "attempts", "(not trials)"};
   std::vector<bool> right = {false, false, true, true, true};
   const std::vector<Outcome> outcomes = all_outcomes();
@@ -480,7 +509,7 @@ std::string failure_table(const std::vector<ExperimentSummaryInput>& experiments
     }
   }
   MdTable t(header, right);
-  for (const auto& planner : ordered_planners(planners_seen, kTable3Order)) {
+  for (const auto& planner : d.planners) {
     for (const auto& arrangement : arrangements) {
       const auto it = counts.find({planner, arrangement});
       if (it == counts.end()) continue;
@@ -857,6 +886,64 @@ std::string tables_markdown(const ReportProvenance& provenance, const std::vecto
   s += failure_table(experiments);
   s += method_legend(experiments);
   return s;
+}
+
+// ---------------------------------------------------------------- the tables' numbers
+
+std::vector<ExperimentStats> table_stats(const std::vector<ExperimentSummaryInput>& experiments,
+                                         const std::string& table) {
+  std::vector<ExperimentStats> out;
+  for (const auto& e : experiments) {
+    if (e.table != table) continue;
+    ExperimentStats stats{e.name, e.label.empty() ? e.name : e.label, e.paper, {}};
+    std::vector<std::string> seen;
+    std::map<std::string, PlannerRuns> by_planner;
+    for (const auto& run : e.runs) {
+      add_unique(seen, run.planner);
+      by_planner[run.planner].add(run);
+    }
+    for (const auto& planner : ordered_planners(seen, kTable12Order)) {
+      const PlannerRuns& r = by_planner[planner];
+      stats.planners.push_back({planner, alpha_of(r), beta_of(r), static_cast<int>(r.metrics.size()), r.errors});
+    }
+    out.push_back(std::move(stats));
+  }
+  return out;
+}
+
+std::vector<Table3Stats> table3_stats(const std::vector<ExperimentSummaryInput>& experiments) {
+  Table3Data d = table3_data(experiments);
+  std::vector<Table3Stats> out;
+  for (const auto& planner : d.planners) {
+    const Table3Data::Row& r = d.rows[planner];
+    out.push_back({planner, alpha_of(r.clutter), alpha_of(r.separated),
+                   r.both.ci([](const RunMetrics& m) { return m.gsr; }),
+                   r.both.ci([](const RunMetrics& m) { return m.dr; }), d.clutter_fallback.count(planner) > 0,
+                   d.separated_fallback.count(planner) > 0, static_cast<int>(r.both.metrics.size()), r.both.errors});
+  }
+  return out;
+}
+
+std::optional<PaperTable3> paper_table3_value(const std::string& planner) {
+  // The same figures as paper_table3()'s text.
+  if (planner == "random") return PaperTable3{0.15, 0.15};
+  if (planner == "centroid" || planner == "min_eigen_axis" || planner == "highest_point") return PaperTable3{0.40, 0.92};
+  if (is_gdi(planner)) return PaperTable3{0.8818, 0.955};
+  return std::nullopt;
+}
+
+std::vector<OutcomeStats> outcome_stats(const std::vector<ExperimentSummaryInput>& experiments) {
+  const OutcomeData d = outcome_data(experiments);
+  std::vector<OutcomeStats> out;
+  for (const auto& planner : d.planners) {
+    for (const auto& arrangement : d.arrangements) {
+      const auto it = d.counts.find({planner, arrangement});
+      if (it == d.counts.end()) continue;
+      const OutcomeCounts& c = it->second;
+      out.push_back({planner, arrangement, c.runs, c.attempts, c.not_trials, c.landed_outside, c.outcomes});
+    }
+  }
+  return out;
 }
 
 }  // namespace binpick::trial

@@ -69,6 +69,15 @@ class Sweep : public ::testing::Test {
     }
     EXPECT_EQ(runs_without_wall_time(path(a) / "runs.csv"), runs_without_wall_time(path(b) / "runs.csv"));
     EXPECT_EQ(data_rows(path(b) / "runs.csv"), kRuns);
+    // The plots too, but the one drawn from wall times.
+    int plots = 0;
+    for (const auto& e : fs::directory_iterator(path(a) / "plots")) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind("attempt_time.", 0) == 0) continue;
+      ++plots;
+      EXPECT_EQ(slurp(e.path()), slurp(path(b) / "plots" / name)) << "plots/" << name << " differs";
+    }
+    EXPECT_GE(plots, 4) << "no plots in " << a;
   }
   fs::path dir_;
 };
@@ -166,10 +175,17 @@ TEST_F(Sweep, SlurmScriptsAreWrittenAndNothingRunsHere) {
 TEST_F(Sweep, TrialVideosGoThroughThePlugin) {
   const std::string trial = "trial --experiment " + std::string(BINPICK_SOURCE_DIR) +
                             "/scenes/try/separated_red_3.yaml --planner oracle --repeats 1";
-  ASSERT_EQ(sh("$B " + trial + " --video run.mp4 --out t -q"), 0) << err();
+  ASSERT_EQ(sh("$B " + trial + " --video run.mp4 --out t"), 0) << err();
   const std::string mp4 = slurp(path("run.mp4"));
   ASSERT_GT(mp4.size(), 10000u);
   EXPECT_EQ(mp4.substr(4, 4), "ftyp");  // an MPEG-4 file
+  // H.264 where OpenCV's FFmpeg has the encoder (Debian 12's links libx264),
+  // MPEG-4 part 2 otherwise; the log says which, and the sample entry agrees.
+  const bool h264 = err().find("frames, H.264)") != std::string::npos;
+  const bool part2 = err().find("frames, MPEG-4 part 2: OpenCV's FFmpeg here has no H.264 encoder)") != std::string::npos;
+  EXPECT_NE(h264, part2) << err();
+  EXPECT_EQ(mp4.find("avc1") != std::string::npos, h264);
+  EXPECT_EQ(mp4.find("mp4v") != std::string::npos, part2);
   EXPECT_FALSE(fs::exists(path("run.mp4.part.mp4")));
   // binpick-full alone in a folder: no plugin beside it (nor installed).
   const fs::path full = fs::path(BINPICK_EXE).parent_path() / "binpick-full";
