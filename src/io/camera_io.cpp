@@ -102,6 +102,17 @@ int read_size(const std::string& path, const YAML::Node& root, const std::string
   return value;
 }
 
+/// A pinhole camera matrix, row-major [fx 0 cx; 0 fy cy; 0 0 1], fixes these
+/// entries (binpick's pinhole has no skew): the value at `index`.
+double fixed_entry(int index) { return index == 8 ? 1.0 : 0.0; }
+/// The first of them that `k` (9 values) does not hold as fixed, or -1.
+int first_unfixed_entry(const std::vector<double>& k) {
+  for (const int i : {1, 3, 6, 7, 8}) {
+    if (k[static_cast<std::size_t>(i)] != fixed_entry(i)) return i;
+  }
+  return -1;
+}
+
 /// %.17g round-trips every double; shorter forms are used when they do too,
 /// so 525 stays "525" and 0.1 stays "0.1".
 std::string matrix_yaml(const std::string& key, int rows, int cols,
@@ -247,17 +258,10 @@ CameraModel read_matrix_text(const std::string& path, const std::string& text,
   if (values.size() != 9) {
     throw InputError(path, "expected the 9 numbers of a 3 x 3 camera matrix, got " + std::to_string(values.size()));
   }
-  const struct {
-    int index;
-    double expected;
-  } fixed[] = {{1, 0.0}, {3, 0.0}, {6, 0.0}, {7, 0.0}, {8, 1.0}};
-  for (const auto& f : fixed) {
-    if (values[static_cast<std::size_t>(f.index)] != f.expected) {
-      throw InputError(path, "entry (" + std::to_string(f.index / 3 + 1) + ", " + std::to_string(f.index % 3 + 1) +
-                                 ") must be " + format_double(f.expected) +
-                                 " in [fx 0 cx; 0 fy cy; 0 0 1], got " +
-                                 format_double(values[static_cast<std::size_t>(f.index)]));
-    }
+  if (const int i = first_unfixed_entry(values); i >= 0) {
+    throw InputError(path, "entry (" + std::to_string(i / 3 + 1) + ", " + std::to_string(i % 3 + 1) + ") must be " +
+                               format_double(fixed_entry(i)) + " in [fx 0 cx; 0 fy cy; 0 0 1], got " +
+                               format_double(values[static_cast<std::size_t>(i)]));
   }
   if (!image_size) {
     throw InputError(path, "a 3 x 3 matrix holds no image size, and none was given (plan takes it from the depth image)");
@@ -379,16 +383,10 @@ CameraModel read_camera_yaml(const std::string& path) {
   const std::vector<double> m = read_matrix(path, "camera_matrix", matrix_node, 3, 3);
   const YAML::Node data = matrix_node["data"];
   // Layout [fx, s, cx, 0, fy, cy, 0, 0, 1]; binpick's pinhole has no skew.
-  const struct {
-    int index;
-    double expected;
-  } fixed[] = {{1, 0.0}, {3, 0.0}, {6, 0.0}, {7, 0.0}, {8, 1.0}};
-  for (const auto& f : fixed) {
-    if (m[static_cast<std::size_t>(f.index)] != f.expected) {
-      fail(path, "camera_matrix.data[" + std::to_string(f.index) + "]", data[f.index],
-           "must be " + format_double(f.expected) + " in [fx, 0, cx, 0, fy, cy, 0, 0, 1], got " +
-               format_double(m[static_cast<std::size_t>(f.index)]));
-    }
+  if (const int i = first_unfixed_entry(m); i >= 0) {
+    fail(path, "camera_matrix.data[" + std::to_string(i) + "]", data[i],
+         "must be " + format_double(fixed_entry(i)) + " in [fx, 0, cx, 0, fy, cy, 0, 0, 1], got " +
+             format_double(m[static_cast<std::size_t>(i)]));
   }
   K.fx = m[0];
   K.cx = m[2];
