@@ -60,17 +60,22 @@ find_package(yaml-cpp REQUIRED)
 # brings about a hundred libraries (GDAL's) that every process then loads.
 find_package(PNG REQUIRED)
 find_package(TIFF REQUIRED)
+# Markdown to HTML (the results page) through cmark-gfm and its table extension.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CMARK_GFM REQUIRED IMPORTED_TARGET libcmark-gfm)
+find_library(CMARK_GFM_EXTENSIONS cmark-gfm-extensions REQUIRED)
 add_library(binpick_io
   io/depth_io.cpp
   io/camera_io.cpp
   io/config_io.cpp
   io/results_io.cpp
-  io/image_codec.cpp)
+  io/image_codec.cpp
+  io/html.cpp)
 add_library(binpick::io ALIAS binpick_io)
 target_include_directories(binpick_io PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(binpick_io
   PUBLIC binpick::core nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp PNG::PNG TIFF::TIFF binpick_warnings)
+  PRIVATE yaml-cpp PNG::PNG TIFF::TIFF PkgConfig::CMARK_GFM ${CMARK_GFM_EXTENSIONS} binpick_warnings)
 
 find_package(PkgConfig REQUIRED)
 # binpick::plot — bar charts (PNG and SVG) through PLplot, in-process
@@ -86,7 +91,7 @@ target_link_libraries(binpick_plot PUBLIC opencv_core PRIVATE PkgConfig::PLPLOT 
 # binpick::experiments — experiment files and the runner that plays them in
 # the simulated cell on every core (binpick::trial's loop over binpick::sim),
 # and the tables and plots of their results.
-add_library(binpick_experiments bench/experiment.cpp bench/sweep.cpp bench/charts.cpp)
+add_library(binpick_experiments bench/experiment.cpp bench/sweep.cpp bench/charts.cpp bench/results_page.cpp)
 add_library(binpick::experiments ALIAS binpick_experiments)
 target_include_directories(binpick_experiments PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(binpick_experiments PUBLIC binpick::trial binpick::sim binpick::io binpick::plot

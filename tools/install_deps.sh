@@ -25,9 +25,22 @@ packages=(
   # The results' plots: PLplot in-process, its SVG driver and its cairo one
   # (PNG drawn into memory).
   libplplot-dev plplot-driver-cairo
+  # The SHA-256 that names a results folder's configuration (OpenSSL's libcrypto).
+  libssl-dev
+  # The results page (index.html): Markdown tables to HTML with cmark-gfm.
+  libcmark-gfm-dev libcmark-gfm-extensions-dev
   # Fuzzing the parsers (tools/fuzz.sh): clang with libFuzzer and the sanitizers.
   clang-14 libclang-rt-14-dev
 )
+
+# --test: also what only the tests need: Debian's Chromium, which opens the
+# results page headless (tests/cli/results_page_test.cpp).
+if [ "${1:-}" = "--test" ]; then
+  packages+=(chromium)
+elif [ $# -gt 0 ]; then
+  echo "usage: install_deps.sh [--test]" >&2
+  exit 2
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -80,6 +80,12 @@ json Sweep::to_json() const {
           {"isolation", i},           {"pool", pool}};
 }
 
+json Sweep::configuration() const {
+  json c = to_json();
+  for (const char* key : {"binpick_sweep", "version", "git_commit", "command", "runs"}) c.erase(key);
+  return c;
+}
+
 Sweep sweep_from_json(const json& j, const std::string& where) {
   if (!j.is_object() || !j.contains("binpick_sweep"))
     throw io::InputError(where, "not a binpick sweep (no 'binpick_sweep' key)");
@@ -211,14 +217,42 @@ void write_run(const std::string& dir, const trial::RunRecord& run) {
   out.commit(dir);
 }
 
-Collected collect_runs(const Sweep& sweep, const std::vector<std::string>& dirs) {
+Collected collect_runs(const Sweep& sweep, const std::vector<std::string>& dirs, bool mixed) {
   const json plan = sweep.to_json();
+  Collected c;
+  c.plan = sweep;
+  // With `mixed`, each distinct plan once, with the folders that hold it.
+  std::vector<std::pair<json, std::vector<std::string>>> plans;
   std::map<std::string, std::pair<trial::RunRecord, std::string>> found;  // id -> record, its folder
   for (const std::string& dir : dirs) {
-    if (open_sweep(dir).to_json() != plan)
+    const Sweep other = open_sweep(dir);
+    const json other_plan = other.to_json();
+    if (other_plan != plan && !mixed) {
+      const std::string a = trial::configuration_id(sweep.configuration()),
+                        b = trial::configuration_id(other.configuration());
       throw io::InputError((fs::path(dir) / "sweep.json").string(),
-                           "another sweep than " + (fs::path(dirs.front()) / "sweep.json").string() +
-                               " (shards merge only with the shards of the same plan)");
+                           "another sweep than " + (fs::path(dirs.front()) / "sweep.json").string() + " (" +
+                               (a != b ? "configuration " + b + ", not " + a
+                                       : "the same configuration from binpick " + other.version + " commit " +
+                                             other.git_commit + ", command " + other.command) +
+                               "): shards merge only with the shards of the same plan; binpick report --mixed "
+                               "merges them anyway, naming every configuration");
+    }
+    auto same = std::find_if(plans.begin(), plans.end(), [&](const auto& p) { return p.first == other_plan; });
+    if (same == plans.end()) {
+      plans.push_back({other_plan, {dir}});
+      const auto has = [](const std::vector<Experiment>& list, const std::string& name) {
+        return std::any_of(list.begin(), list.end(), [&](const Experiment& e) { return e.name == name; });
+      };
+      for (const auto& e : other.experiments)
+        if (!has(c.plan.experiments, e.name)) c.plan.experiments.push_back(e);
+      for (const auto& e : other.isolation)
+        if (!has(c.plan.isolation, e.name)) c.plan.isolation.push_back(e);
+      for (const auto& p : other.pool)
+        if (std::find(c.plan.pool.begin(), c.plan.pool.end(), p) == c.plan.pool.end()) c.plan.pool.push_back(p);
+    } else {
+      same->second.push_back(dir);
+    }
     for (auto& [id, run] : finished_runs(dir)) {
       const auto it = found.find(id);
       if (it == found.end()) {
@@ -231,8 +265,22 @@ Collected collect_runs(const Sweep& sweep, const std::vector<std::string>& dirs)
       }
     }
   }
-  Collected c;
-  for (const RunJob& job : sweep.jobs()) {
+  if (plans.size() <= 1) {
+    c.configuration = c.plan.configuration();
+  } else {
+    json merged = json::array();
+    for (const auto& [p, folders] : plans) {
+      const Sweep s = sweep_from_json(p, folders.front());
+      merged.push_back({{"folders", folders},
+                        {"version", s.version},
+                        {"git_commit", s.git_commit},
+                        {"command", s.command},
+                        {"configuration_id", trial::configuration_id(s.configuration())},
+                        {"configuration", s.configuration()}});
+    }
+    c.configuration = {{"merged", merged}};
+  }
+  for (const RunJob& job : c.plan.jobs()) {
     const std::string id = run_id(job);
     const auto it = found.find(id);
     if (it == found.end()) {
@@ -244,7 +292,7 @@ Collected collect_runs(const Sweep& sweep, const std::vector<std::string>& dirs)
   return c;
 }
 
-io::OutputSet report_files(const Sweep& sweep, const std::vector<trial::RunRecord>& runs) {
+io::OutputSet report_files(const Sweep& sweep, const std::vector<trial::RunRecord>& runs, const json& configuration) {
   std::set<std::string> isolation_names;
   for (const auto& e : sweep.isolation) isolation_names.insert(e.name);
   std::vector<trial::RunRecord> table_runs, alone;
@@ -254,9 +302,7 @@ io::OutputSet report_files(const Sweep& sweep, const std::vector<trial::RunRecor
   prov.version = sweep.version;
   prov.git_commit = sweep.git_commit;
   prov.command = sweep.command;
-  json config = json::array();
-  for (const auto& e : sweep.experiments) config.push_back(e.to_json());
-  prov.configuration = {{"experiments", config}};
+  prov.configuration = configuration.is_null() ? sweep.configuration() : configuration;
 
   io::OutputSet out;
   std::vector<trial::ExperimentSummaryInput> summaries;
@@ -299,10 +345,7 @@ io::OutputSet report_files(const Sweep& sweep, const std::vector<trial::RunRecor
     out.add("plots/" + c.stem + ".png", io::encode_png(plot::render_image(c.chart, c.width_px, 620)));
     out.add("plots/" + c.stem + ".svg", plot::render_svg(c.chart));
   }
-  const json info = {{"tool", "binpick"},         {"version", sweep.version},
-                     {"git_commit", sweep.git_commit}, {"command", sweep.command},
-                     {"configuration", prov.configuration}};
-  out.add("experiments.json", info.dump(2) + "\n");
+  out.add("experiments.json", trial::experiments_json(prov, "binpick"));
   return out;
 }
 

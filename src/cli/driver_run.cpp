@@ -257,9 +257,7 @@ int run(const RunOptions& o, const std::string& command) {
     files.add("tables.md", trial::tables_markdown(prov, {s}));
     files.add("gap.md", trial::gap_markdown(prov, {s}));
   }
-  nlohmann::json info = {{"tool", "binpick-driver"}, {"version", kVersion}, {"git_commit", kGitCommit},
-                         {"command", command}, {"configuration", prov.configuration}};
-  files.add("experiments.json", info.dump(2) + "\n");
+  files.add("experiments.json", trial::experiments_json(prov, "binpick-driver"));
   files.add("driver.log", log.text());
   files.add("cell.yaml", cell_yaml(cell));
   for (std::size_t i = 0; i < planner.pictures.size(); ++i) {

@@ -8,7 +8,6 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -21,6 +20,7 @@
 #include "binpick/io/results_io.hpp"
 #include "binpick/sim/cell.hpp"
 #include "binpick/bench/experiment.hpp"
+#include "binpick/bench/results_page.hpp"
 #include "binpick/bench/sweep.hpp"
 #include "binpick/version.hpp"
 #include "cli/commands.hpp"
@@ -40,6 +40,7 @@ struct TrialOptions {
   int threads = 0;
   std::string out;
   std::string video;               // trial: MP4 of the first run
+  bool first_run_video = false;    // reproduce: DIR/first_run.mp4 of the first run
   std::string catalog;             // objects try: catalogue file or folder
   std::string object;              // objects try
   int attempts_objects = 0;        // objects try: clutter size
@@ -58,22 +59,18 @@ struct TrialOptions {
   std::string partition, time_limit;
 };
 
-// Records the overview camera of one cell at 15 frames per simulated second.
+// Records the overview camera of one run's cell at 15 frames per simulated
+// second. The file is opened first (so a missing encoder is found before
+// anything runs), the cell attached when its run starts; written only from
+// that run's thread, finished after every run.
 class VideoRecorder {
  public:
-  VideoRecorder(const std::string& path, sim::TrialCell& cell) : path_(path), cell_(cell) {
-    tmp_ = path + ".part.mp4";
+  explicit VideoRecorder(const std::string& path) : path_(path), tmp_(path + ".part.mp4") {
     try {
       writer_ = std::make_unique<VideoFile>(tmp_, 15.0, 640, 480);
     } catch (const io::InputError& e) {
       throw io::InputError(path, e.problem());  // the file asked for, not its temporary name
     }
-    cell.set_step_hook([this] {
-      if (cell_.time_s() + 1e-9 < next_) return;
-      next_ += 1.0 / 15.0;
-      writer_->write(cell_.render_rgb("overview"));
-      ++frames_;
-    });
   }
   ~VideoRecorder() {
     if (!finished_) {
@@ -82,17 +79,29 @@ class VideoRecorder {
       fs::remove(tmp_, ec);
     }
   }
-  void finish() {
+  void attach(sim::TrialCell& cell) {
+    cell.set_step_hook([this, &cell] {
+      if (cell.time_s() + 1e-9 < next_) return;
+      next_ += 1.0 / 15.0;
+      writer_->write(cell.render_rgb("overview"));
+      ++frames_;
+    });
+  }
+  /// Closes the file and gives it its name; false (and no file) when no
+  /// frame was written: the run did not run here.
+  bool finish() {
+    if (frames_ == 0) return false;
     writer_->close();
     fs::rename(tmp_, path_);
     finished_ = true;
+    return true;
   }
+  const std::string& path() const { return path_; }
   int frames() const { return frames_; }
   const std::string& codec() const { return writer_->codec(); }
 
  private:
   std::string path_, tmp_;
-  sim::TrialCell& cell_;
   std::unique_ptr<VideoFile> writer_;
   double next_ = 0.0;
   int frames_ = 0;
@@ -271,10 +280,11 @@ int print_summary(const bench::Sweep& sweep, const std::vector<trial::RunRecord>
                 met, oracle.size(), 100 * bench::kOracleTarget, dir.c_str());
   }
   if (sweep.experiments.empty())
-    std::printf("wrote %s/objects.md, objects_attempts.csv, experiments.json and plots/\n", dir.c_str());
+    std::printf("wrote %s/index.html (open it in a browser), objects.md, objects_attempts.csv, experiments.json and "
+                "plots/\n", dir.c_str());
   else
-    std::printf("wrote %s/tables.md, gap.md, sweep.md, attempts.csv, attempts.jsonl, runs.csv, experiments.json%s, "
-                "plots/ and pictures/\n",
+    std::printf("wrote %s/index.html (open it in a browser), tables.md, gap.md, sweep.md, attempts.csv, "
+                "attempts.jsonl, runs.csv, experiments.json%s, plots/ and pictures/\n",
                 dir.c_str(), sweep.isolation.empty() ? "" : ", objects.md, objects_attempts.csv");
   return errors;
 }
@@ -282,26 +292,39 @@ int print_summary(const bench::Sweep& sweep, const std::vector<trial::RunRecord>
 // Writes the report of DIR's runs into `out` (pictures copied from each
 // folder when `out` is another one); the exit code.
 int report(const std::vector<std::string>& dirs, const std::string& out, const std::string& who,
-           std::vector<trial::RunRecord>* runs_out = nullptr) {
-  const bench::Sweep sweep = bench::open_sweep(dirs.front());
-  const bench::Collected c = bench::collect_runs(sweep, dirs);
-  io::OutputSet files = bench::report_files(sweep, c.runs);
-  std::set<std::string> copied;
+           std::vector<trial::RunRecord>* runs_out = nullptr, bool mixed = false) {
+  const bench::Collected c = bench::collect_runs(bench::open_sweep(dirs.front()), dirs, mixed);
+  const bench::Sweep& sweep = c.plan;
+  io::OutputSet files = bench::report_files(sweep, c.runs, c.configuration);
+  // Each folder's pictures and videos, copied when the report goes elsewhere.
+  std::set<std::string> present;
+  const auto bytes_of = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const auto gather = [&](const fs::path& folder, const std::string& prefix, const std::string& extension,
+                          bool copy) {
+    if (!fs::is_directory(folder)) return;
+    std::vector<fs::path> found;
+    for (const auto& entry : fs::directory_iterator(folder))
+      if (entry.is_regular_file() && entry.path().extension() == extension) found.push_back(entry.path());
+    std::sort(found.begin(), found.end());
+    for (const auto& p : found) {
+      const std::string name = prefix + p.filename().string();
+      if (!present.insert(name).second) continue;
+      if (copy) files.add(name, bytes_of(p));
+    }
+  };
+  if (fs::is_directory(out)) {  // what the report's folder holds already
+    gather(fs::path(out) / "pictures", "pictures/", ".png", false);
+    gather(out, "", ".mp4", false);
+  }
   for (const auto& dir : dirs) {
     if (fs::exists(out) && fs::equivalent(dir, out)) continue;
-    const fs::path pictures = fs::path(dir) / "pictures";
-    if (!fs::is_directory(pictures)) continue;
-    std::vector<fs::path> names;
-    for (const auto& entry : fs::directory_iterator(pictures))
-      if (entry.path().extension() == ".png") names.push_back(entry.path());
-    std::sort(names.begin(), names.end());
-    for (const auto& p : names) {
-      if (!copied.insert(p.filename().string()).second) continue;
-      std::ifstream in(p, std::ios::binary);
-      files.add("pictures/" + p.filename().string(),
-                std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
-    }
+    gather(fs::path(dir) / "pictures", "pictures/", ".png", true);
+    gather(dir, "", ".mp4", true);
   }
+  files.add("index.html", bench::results_page(sweep, files, {present.begin(), present.end()}));
   files.commit(out);
   if (runs_out) *runs_out = c.runs;
   const int errors = print_summary(sweep, c.runs, who, out);
@@ -394,8 +417,19 @@ int execute(const bench::Sweep& sweep, const std::string& dir, bool fresh, const
                owned - jobs.size(), jobs.size(), threads, dir);
   trial::Progress progress(bench::expected_attempts(jobs), who, stderr, -1, spdlog::get_level() > spdlog::level::info);
 
-  std::mutex mutex;
+  // The video of the sweep's first run (trial --video FILE; reproduce's
+  // DIR/first_run.mp4 unless --no-video), when that run runs now.
   std::unique_ptr<VideoRecorder> video;
+  const std::string video_path = !o.video.empty() ? o.video : o.first_run_video ? dir + "/first_run.mp4" : "";
+  const std::string video_run = all.empty() ? "" : bench::run_id(all.front());
+  if (!video_path.empty() && !jobs.empty() && bench::run_id(jobs.front()) == video_run) {
+    try {
+      video = std::make_unique<VideoRecorder>(video_path);
+    } catch (const io::InputError& e) {
+      if (!o.video.empty()) throw;  // asked for by name
+      spdlog::warn("{}: no video of the first run: {}", who, e.what());
+    }
+  }
   std::set<std::string> isolation;
   for (const auto& e : sweep.isolation) isolation.insert(e.name);
   const auto picture = [&](const std::string& name, const cv::Mat& image) {
@@ -404,7 +438,7 @@ int execute(const bench::Sweep& sweep, const std::string& dir, bool fresh, const
     one.commit(dir);
   };
   bench::RunnerOptions ro;
-  ro.threads = o.video.empty() ? threads : 1;  // the recorder follows the first run's cell
+  ro.threads = threads;
   ro.progress = &progress;
   ro.on_cell = [&](const bench::RunJob& job, sim::TrialCell& cell) {
     if (job.repeat != 0 || job.planner != job.experiment->planners.front()) return;
@@ -416,8 +450,7 @@ int execute(const bench::Sweep& sweep, const std::string& dir, bool fresh, const
     cv::putText(both, job.experiment->name + ": the scene before the first attempt", {12, 28},
                 cv::FONT_HERSHEY_SIMPLEX, 0.7, {255, 255, 255}, 2, cv::LINE_AA);
     picture("pictures/" + job.experiment->name + "__scene.png", both);
-    std::lock_guard<std::mutex> lock(mutex);
-    if (!o.video.empty() && !video) video = std::make_unique<VideoRecorder>(o.video, cell);
+    if (video && bench::run_id(job) == video_run) video->attach(cell);
   };
   ro.on_first_plan = [&](const bench::RunJob& job, const trial::DepthFrame& frame, const PlanResult& result) {
     if (job.planner.oracle || job.planner.true_segmentation) return;  // no stages 1-4 to draw
@@ -428,11 +461,9 @@ int execute(const bench::Sweep& sweep, const std::string& dir, bool fresh, const
   ro.on_record = [&](const bench::RunJob&, const trial::RunRecord& run) { bench::write_run(dir, run); };
   bench::run_jobs(jobs, catalog, ro);
   progress.finish();
-  if (video) {
-    video->finish();
-    spdlog::info("wrote {} ({} frames, {}{})", o.video, video->frames(), video->codec(),
+  if (video && video->finish())
+    spdlog::info("wrote {} ({} frames, {}{})", video->path(), video->frames(), video->codec(),
                  video->codec() == "H.264" ? "" : ": OpenCV's FFmpeg here has no H.264 encoder");
-  }
   if (!shard.whole()) {
     std::printf("shard %d/%d: %zu run(s) run, %zu finished before; when every shard is done: binpick report %s\n",
                 shard.index, shard.count, jobs.size(), owned - jobs.size(), dir.c_str());
@@ -541,8 +572,9 @@ int run_reproduce(const TrialOptions& o, const std::string& command) {
   });
 }
 
-int run_report(const std::vector<std::string>& dirs, const std::string& out) {
-  return guarded("binpick report", [&] { return report(dirs, out.empty() ? dirs.front() : out, "binpick report"); });
+int run_report(const std::vector<std::string>& dirs, const std::string& out, bool mixed) {
+  return guarded("binpick report",
+                 [&] { return report(dirs, out.empty() ? dirs.front() : out, "binpick report", nullptr, mixed); });
 }
 
 // objects try: the object alone (separated, on the table and in the bin)
@@ -733,6 +765,9 @@ void add_trial_commands(CLI::App& app, const std::string& command, std::function
   rp->add_option("--poses", r->poses, "Resting poses of each pool object alone, per environment (objects.md)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  r->first_run_video = true;
+  rp->add_flag("--no-video", [r](std::int64_t) { r->first_run_video = false; },
+               "Do not write DIR/first_run.mp4, the video of the first run (the results page shows it)");
   r->out = "results";
   CLI::Option* rout = rp->add_option("--out", r->out, "Output folder")->capture_default_str();
   common_options(rp, *r);
@@ -774,7 +809,13 @@ void add_trial_commands(CLI::App& app, const std::string& command, std::function
                 "Exit 2 when runs are missing (the tables then cover the finished ones).");
   rep->add_option("dirs", *dirs, "The sweep's folders (DIR/sweep.json; all of one plan)")->required()->check(CLI::ExistingDirectory);
   rep->add_option("--out", *report_out, "Where to write it (default: the first folder)");
-  rep->callback([&run, dirs, report_out] { run = [dirs, report_out] { return run_report(*dirs, *report_out); }; });
+  auto mixed = std::make_shared<bool>(false);
+  rep->add_flag("--mixed", *mixed,
+                "Merge folders of different sweeps (another configuration, binary or command) anyway: the "
+                "experiments of them all, experiments.json holding each configuration (refused without it)");
+  rep->callback([&run, dirs, report_out, mixed] {
+    run = [dirs, report_out, mixed] { return run_report(*dirs, *report_out, *mixed); };
+  });
 }
 
 void add_objects_try_command(CLI::App& objects_app, const std::string& command, std::function<int()>& run) {

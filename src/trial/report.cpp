@@ -10,9 +10,12 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <openssl/evp.h>
 
 namespace binpick::trial {
 namespace {
@@ -74,7 +77,7 @@ std::string compact(const json& j) { return j.dump(-1, ' ', false, json::error_h
 std::string csv_provenance(const ReportProvenance& p) {
   std::string s = "# binpick " + one_line(p.version) + " commit " + one_line(p.git_commit) + " command " +
                   one_line(p.command) + "\n";
-  s += "# configuration: " + compact(p.configuration) + "\n";
+  s += "# configuration: " + configuration_id(p.configuration) + " (experiments.json)\n";
   return s;
 }
 
@@ -531,12 +534,6 @@ std::string failure_table(const std::vector<ExperimentSummaryInput>& experiments
          "picked).\n";
 }
 
-/// Text inside an HTML comment may not contain "--".
-std::string html_comment_safe(std::string s) {
-  for (std::size_t i = s.find("--"); i != std::string::npos; i = s.find("--", i)) s.replace(i, 2, "- -");
-  return s;
-}
-
 std::string code_span(std::string s) {
   std::replace(s.begin(), s.end(), '`', '\'');
   return "`" + one_line(s) + "`";
@@ -555,7 +552,8 @@ std::string attempts_jsonl(const ReportProvenance& provenance, const std::vector
                 {{"version", provenance.version},
                  {"git_commit", provenance.git_commit},
                  {"command", provenance.command},
-                 {"configuration", provenance.configuration}}}};
+                 {"configuration", configuration_id(provenance.configuration)},
+                 {"configuration_file", "experiments.json"}}}};
   std::string s = compact(head) + "\n";
   for (const RunRecord& run : runs) {
     for (const AttemptRecord& a : run.attempts) {
@@ -875,7 +873,7 @@ std::string experiments_markdown(const ReportProvenance& provenance,
 
 std::string tables_markdown(const ReportProvenance& provenance, const std::vector<ExperimentSummaryInput>& experiments) {
   std::string s = markdown_heading("# binpick results: the tables of Pharswan et al.", provenance);
-  s += "<!-- configuration: " + html_comment_safe(compact(provenance.configuration)) + " -->\n\n";
+  s += "<!-- configuration: " + configuration_id(provenance.configuration) + " (experiments.json) -->\n\n";
   s += "## Table I — cluttered environment\n\n";
   s += paper_table(experiments, "I", "88.18% (alpha) and 88.292% (beta)");
   s += "\n## Table II — no clutter\n\n";
@@ -944,6 +942,31 @@ std::vector<OutcomeStats> outcome_stats(const std::vector<ExperimentSummaryInput
     }
   }
   return out;
+}
+
+std::string configuration_id(const json& configuration) {
+  const std::string text = compact(configuration);
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int size = 0;
+  if (EVP_Digest(text.data(), text.size(), digest, &size, EVP_sha256(), nullptr) != 1)
+    throw std::runtime_error("configuration_id: OpenSSL's SHA-256 failed");
+  static const char* hex = "0123456789abcdef";
+  std::string id = "sha256:";
+  for (unsigned int i = 0; i < size; ++i) {
+    id += hex[digest[i] >> 4];
+    id += hex[digest[i] & 15];
+  }
+  return id;
+}
+
+std::string experiments_json(const ReportProvenance& provenance, const std::string& tool) {
+  const json info = {{"tool", tool},
+                     {"version", provenance.version},
+                     {"git_commit", provenance.git_commit},
+                     {"command", provenance.command},
+                     {"configuration_id", configuration_id(provenance.configuration)},
+                     {"configuration", provenance.configuration}};
+  return info.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace binpick::trial

@@ -7,8 +7,10 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <regex>
 #include <set>
 
+#include "binpick/bench/results_page.hpp"
 #include "binpick/bench/sweep.hpp"
 #include "binpick/io/error.hpp"
 #include "binpick/sim/cell.hpp"
@@ -234,7 +236,15 @@ TEST_F(SweepDir, FoldersOfAnotherPlanOrOtherResultsDoNotMerge) {
   bench::Sweep other = sweep_;
   other.experiments[0].repeats = 3;
   bench::start_sweep(dir("b"), other);
-  EXPECT_THROW(bench::collect_runs(sweep_, {dir("a"), dir("b")}), io::InputError);
+  try {
+    bench::collect_runs(sweep_, {dir("a"), dir("b")});
+    ADD_FAILURE() << "another configuration merged";
+  } catch (const io::InputError& e) {
+    // Named by both configurations' ids, and how to merge anyway.
+    EXPECT_NE(std::string(e.what()).find(trial::configuration_id(other.configuration())), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(trial::configuration_id(sweep_.configuration())), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("--mixed"), std::string::npos);
+  }
   bench::start_sweep(dir("b"), sweep_);
   const auto job = sweep_.jobs()[0];
   trial::RunRecord r = sample_run(job.experiment->name, job.planner.name, job.repeat);
@@ -242,6 +252,84 @@ TEST_F(SweepDir, FoldersOfAnotherPlanOrOtherResultsDoNotMerge) {
   r.attempts[0].outcome = trial::Outcome::kCollision;
   bench::write_run(dir("b"), r);
   EXPECT_THROW(bench::collect_runs(sweep_, {dir("a"), dir("b")}), io::InputError);
+}
+
+TEST_F(SweepDir, MixedMergesOtherConfigurationsNamingEach) {
+  bench::Sweep other = sweep_;
+  other.experiments[0].name = "other";
+  other.experiments[0].seed += 1;
+  bench::start_sweep(dir("a"), sweep_);
+  bench::start_sweep(dir("b"), other);
+  for (const auto& job : sweep_.jobs()) bench::write_run(dir("a"), sample_run(job.experiment->name, job.planner.name, job.repeat));
+  for (const auto& job : other.jobs()) bench::write_run(dir("b"), sample_run(job.experiment->name, job.planner.name, job.repeat));
+  EXPECT_THROW(bench::collect_runs(sweep_, {dir("a"), dir("b")}), io::InputError);
+  const bench::Collected c = bench::collect_runs(sweep_, {dir("a"), dir("b")}, true);
+  EXPECT_TRUE(c.missing.empty());
+  EXPECT_EQ(c.runs.size(), sweep_.jobs().size() + other.jobs().size());
+  ASSERT_EQ(c.plan.experiments.size(), sweep_.experiments.size() + 1);
+  EXPECT_EQ(c.plan.experiments.back().name, "other");
+  ASSERT_TRUE(c.configuration.contains("merged"));
+  ASSERT_EQ(c.configuration["merged"].size(), 2u);
+  EXPECT_EQ(c.configuration["merged"][0]["configuration_id"], trial::configuration_id(sweep_.configuration()));
+  EXPECT_EQ(c.configuration["merged"][1]["configuration_id"], trial::configuration_id(other.configuration()));
+  EXPECT_EQ(c.configuration["merged"][1]["folders"], nlohmann::json::array({dir("b")}));
+  // The report's experiments.json holds both; the logs name the merged configuration.
+  const io::OutputSet out = bench::report_files(c.plan, c.runs, c.configuration);
+  std::string experiments, csv;
+  for (const auto& [name, bytes] : out.files()) {
+    if (name == "experiments.json") experiments.assign(bytes.begin(), bytes.end());
+    if (name == "attempts.csv") csv.assign(bytes.begin(), bytes.end());
+  }
+  EXPECT_EQ(nlohmann::json::parse(experiments)["configuration"], c.configuration);
+  EXPECT_NE(csv.find(trial::configuration_id(c.configuration)), std::string::npos);
+  // The same folders, one plan: no "merged".
+  EXPECT_FALSE(bench::collect_runs(sweep_, {dir("a"), dir("a")}, true).configuration.contains("merged"));
+}
+
+TEST_F(SweepDir, TheResultsPageShowsEveryTablePlotPictureAndVideoFromTheFolderOnly) {
+  std::vector<trial::RunRecord> runs;
+  for (const auto& job : sweep_.jobs()) runs.push_back(sample_run(job.experiment->name, job.planner.name, job.repeat));
+  sweep_.experiments[0].title = "Separated <8> & \"quoted\"";
+  const io::OutputSet files = bench::report_files(sweep_, runs);
+  const std::string e = sweep_.experiments[0].name;
+  const std::vector<std::string> present = {"pictures/" + e + "__scene.png", "pictures/" + e + "__gdi.png",
+                                            "pictures/stray.png", "first_run.mp4"};
+  const std::string page = bench::results_page(sweep_, files, present);
+  EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
+  // Every picture, plot and video it names is one the folder has, by a relative path: nothing from the network.
+  std::set<std::string> names(present.begin(), present.end());
+  for (const auto& f : files.files()) names.insert(f.first);
+  names.insert("sweep.json");
+  names.insert("runs/");
+  std::set<std::string> sources;
+  const std::regex attribute(R"re((src|href|poster)="([^"]*)")re");
+  for (auto it = std::sregex_iterator(page.begin(), page.end(), attribute); it != std::sregex_iterator(); ++it) {
+    const std::string target = (*it)[2];
+    if (!target.empty() && target[0] == '#') continue;  // the page's own sections
+    EXPECT_TRUE(names.count(target)) << target;
+    if ((*it)[1] != "href") sources.insert(target);
+  }
+  EXPECT_EQ(page.find("http"), std::string::npos);
+  int plots = 0;
+  for (const auto& f : files.files())
+    if (f.first.rfind("plots/", 0) == 0 && f.first.size() > 4 && f.first.substr(f.first.size() - 4) == ".png") {
+      ++plots;
+      EXPECT_TRUE(sources.count(f.first)) << f.first;
+      EXPECT_NE(page.find("href=\"" + f.first.substr(0, f.first.size() - 4) + ".svg\""), std::string::npos);
+    }
+  EXPECT_GT(plots, 2);
+  for (const auto& p : present) EXPECT_TRUE(sources.count(p)) << p;
+  EXPECT_NE(page.find("<video controls preload=\"metadata\" poster=\"pictures/" + e + "__scene.png\" src=\"first_run.mp4\">"),
+            std::string::npos);
+  // The tables as tables, the provenance, the logs linked, the title escaped.
+  EXPECT_NE(page.find("<section id=\"tables\">"), std::string::npos);
+  EXPECT_NE(page.find("<table>"), std::string::npos);
+  EXPECT_NE(page.find(trial::configuration_id(sweep_.configuration())), std::string::npos);
+  EXPECT_NE(page.find("<a href=\"attempts.csv\">"), std::string::npos);
+  EXPECT_NE(page.find("Separated &lt;8&gt; &amp; &quot;quoted&quot;"), std::string::npos);
+  EXPECT_EQ(page.find("<8>"), std::string::npos);
+  // The same inputs, the same bytes.
+  EXPECT_EQ(page, bench::results_page(sweep_, files, present));
 }
 
 TEST_F(SweepDir, StartingAfreshDropsTheOldRunsAndBadFilesAreNamed) {

@@ -17,7 +17,20 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)  # on
 # tables. About 30 s on 2 cores.
 add_test(NAME reproduce_quick
          COMMAND binpick reproduce --quick --threads 2 --out ${CMAKE_BINARY_DIR}/reproduce-quick)
-set_tests_properties(reproduce_quick PROPERTIES LABELS "reproduce" TIMEOUT 1200)
+set_tests_properties(reproduce_quick PROPERTIES LABELS "reproduce" TIMEOUT 1200
+                     FIXTURES_SETUP reproduce_results)
+
+# The page reproduce_quick wrote (index.html) in headless Chromium (Debian's,
+# installed by tools/install_deps.sh --test): every picture and video loads,
+# the tables' numbers are tables.md's; the screenshot stays in
+# build/artifacts/results_page.png. About 15 s after reproduce_quick.
+add_executable(results_page_tests results_page_test.cpp)
+target_link_libraries(results_page_tests PRIVATE opencv_core opencv_imgcodecs GTest::gtest GTest::gtest_main
+                      binpick_warnings)
+target_compile_definitions(results_page_tests PRIVATE BINPICK_RESULTS_DIR="${CMAKE_BINARY_DIR}/reproduce-quick"
+                           BINPICK_ARTIFACTS_DIR="${CMAKE_BINARY_DIR}/artifacts")
+gtest_discover_tests(results_page_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS browser FIXTURES_REQUIRED reproduce_results TIMEOUT 600)
 
 # binpick-driver run against binpick serve, in two processes (about a minute).
 add_executable(virtual_cell_tests virtual_cell_test.cpp)

@@ -1,4 +1,5 @@
 #include "binpick/io/results_io.hpp"
+#include "binpick/io/html.hpp"
 
 #include <gtest/gtest.h>
 
@@ -268,3 +269,28 @@ TEST(OutputSet, RejectsBadRelativePaths) {
 
 }  // namespace
 }  // namespace binpick::io
+
+// ------------------------------------------------------------ html.hpp
+
+namespace binpick {
+namespace {
+
+TEST(MarkdownToHtml, TablesHeadingsAndCodeAsHtmlRawHtmlLeftOut) {
+  const std::string html = io::markdown_to_html(
+      "# Title\n\n<!-- configuration: x -->\n\n| a | b (%) |\n| - | --: |\n| gdi <1> | 90.90 ± 1.2 |\n\n`code`\n");
+  EXPECT_NE(html.find("<h1>Title</h1>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<table>"), std::string::npos);
+  EXPECT_NE(html.find("<th>a</th>"), std::string::npos);
+  EXPECT_NE(html.find("<td align=\"right\">90.90 ± 1.2</td>"), std::string::npos) << html;
+  EXPECT_NE(html.find("gdi &lt;1&gt;"), std::string::npos);
+  EXPECT_NE(html.find("<code>code</code>"), std::string::npos);
+  EXPECT_EQ(html.find("configuration: x"), std::string::npos);
+}
+
+TEST(HtmlEscape, EscapesWhatWouldEndAnElementOrAnAttribute) {
+  EXPECT_EQ(io::html_escape("a<b>&\"c'"), "a&lt;b&gt;&amp;&quot;c&#39;");
+  EXPECT_EQ(io::html_escape("plain ± text"), "plain ± text");
+}
+
+}  // namespace
+}  // namespace binpick

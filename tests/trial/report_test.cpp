@@ -113,13 +113,35 @@ TEST(AttemptsCsv, StartsWithProvenanceThenTheColumns) {
   const auto lines = lines_of(attempts_csv(provenance(), {run_of("t1", "gdi", 0, 2, "SS", RunEnd::kCleared)}));
   ASSERT_EQ(lines.size(), 5u);
   EXPECT_EQ(lines[0], "# binpick 0.1.0 commit abc1234 command binpick trial --experiments paper.yaml");
-  EXPECT_EQ(lines[1], R"(# configuration: {"experiments":[{"name":"t1","seed":42}]})");
+  // The configuration by its SHA-256 (that of its compact JSON, as `sha256sum` gives it); experiments.json holds it.
+  EXPECT_EQ(lines[1],
+            "# configuration: sha256:74eb42a25f082f62a665a70b420ef0368ab6a62bc97984c9d7e7bf81b018d6aa (experiments.json)");
   EXPECT_EQ(lines[2],
             "experiment,planner,repeat,scene_seed,attempt,seed,outcome,reason,target,object,rank,score,grasp_x_m,grasp_y_m,"
             "grasp_z_m,yaw_rad,opening_m,knocked_out,remaining,moved_m,trial,push,plan_ms,render_ms,attempt_ms,sim_time_s");
   // moved_m is empty where the referee cannot see the objects.
   EXPECT_EQ(lines[3], "t1,gdi,0,1000,1,78,success,,,box_1,0,0.9877,0.123457,0.000000,0.050000,1.570796,0.085000,0,1,,1,0,"
                       "12.3,9.5,1500.1,4.250");
+}
+
+TEST(ConfigurationId, IsTheSha256OfTheCompactJsonAndTellsConfigurationsApart) {
+  EXPECT_EQ(configuration_id(json::object()), "sha256:44136fa355b3678a1146ad16f7e8649e94fb4fc21fe77e8310c060f61caaff8a");
+  json a = provenance().configuration, b = a;
+  EXPECT_EQ(configuration_id(a), configuration_id(b));
+  b["experiments"][0]["seed"] = 43;
+  EXPECT_NE(configuration_id(a), configuration_id(b));
+}
+
+TEST(ExperimentsJson, HoldsTheConfigurationOnceWithItsId) {
+  const json j = json::parse(experiments_json(provenance(), "binpick"));
+  EXPECT_EQ(j["tool"], "binpick");
+  EXPECT_EQ(j["git_commit"], "abc1234");
+  EXPECT_EQ(j["configuration"], provenance().configuration);
+  EXPECT_EQ(j["configuration_id"], configuration_id(provenance().configuration));
+  // The other files carry the id, not the configuration.
+  const std::string csv = attempts_csv(provenance(), {run_of("t1", "gdi", 0, 2, "SS", RunEnd::kCleared)});
+  EXPECT_EQ(csv.find("\"seed\":42"), std::string::npos);
+  EXPECT_NE(csv.find(j["configuration_id"].get<std::string>()), std::string::npos);
 }
 
 TEST(AttemptsCsv, QuotesFieldsWithCommasQuotesAndLineBreaks) {
@@ -225,7 +247,8 @@ TEST(AttemptsJsonl, ProvenanceFirstThenOneObjectPerAttempt) {
   ASSERT_TRUE(head.contains("provenance"));
   EXPECT_EQ(head["provenance"]["version"], "0.1.0");
   EXPECT_EQ(head["provenance"]["git_commit"], "abc1234");
-  EXPECT_EQ(head["provenance"]["configuration"]["experiments"][0]["seed"], 42);
+  EXPECT_EQ(head["provenance"]["configuration"], configuration_id(provenance().configuration));
+  EXPECT_EQ(head["provenance"]["configuration_file"], "experiments.json");
   const json second = json::parse(lines[2]);
   EXPECT_EQ(second["experiment"], "t1");
   EXPECT_EQ(second["repeat"], 2);
@@ -315,7 +338,8 @@ TEST(TablesMarkdown, HasTheSectionsAndTheProvenance) {
   EXPECT_EQ(md.rfind("# binpick results", 0), 0u);
   EXPECT_NE(md.find("_binpick 0.1.0, commit abc1234_"), std::string::npos);
   EXPECT_NE(md.find("`binpick trial --experiments paper.yaml`"), std::string::npos);
-  EXPECT_NE(md.find(R"(<!-- configuration: {"experiments":[{"name":"t1","seed":42}]} -->)"), std::string::npos);
+  EXPECT_NE(md.find("<!-- configuration: " + configuration_id(provenance().configuration) + " (experiments.json) -->"),
+            std::string::npos);
   const auto i = md.find("## Table I — cluttered environment");
   const auto ii = md.find("## Table II — no clutter");
   const auto iii = md.find("## Table III — comparison of strategies");

@@ -36,6 +36,9 @@ struct Sweep {
   /// Every run: the experiments', then the isolation's, in order.
   std::vector<RunJob> jobs() const;
   nlohmann::json to_json() const;
+  /// What decides the results: the experiments, isolation, pool and
+  /// catalogue (to_json() less the binary, commit and command).
+  nlohmann::json configuration() const;
 };
 /// Throws io::InputError naming `where`.
 Sweep sweep_from_json(const nlohmann::json& j, const std::string& where);
@@ -76,13 +79,18 @@ std::map<std::string, trial::RunRecord> finished_runs(const std::string& dir);
 void write_run(const std::string& dir, const trial::RunRecord& run);
 
 /// The runs of `sweep` found in `dirs`, in the sweep's order, and the IDs of
-/// those missing. Throws io::InputError where a folder holds another sweep,
-/// or two folders hold different records of one run.
+/// those missing. Throws io::InputError where a folder holds another sweep
+/// (another configuration, binary or command), or two folders hold
+/// different records of one run. `mixed`: merge other sweeps' folders
+/// anyway: the plan is then the union of their experiments (the first
+/// folder's where two share a name) and the configuration names each.
 struct Collected {
   std::vector<trial::RunRecord> runs;
   std::vector<std::string> missing;
+  Sweep plan;                   ///< `sweep`, or with `mixed` the folders' union
+  nlohmann::json configuration; ///< plan.configuration(), or with `mixed` every folder's: {"merged": [...]}
 };
-Collected collect_runs(const Sweep& sweep, const std::vector<std::string>& dirs);
+Collected collect_runs(const Sweep& sweep, const std::vector<std::string>& dirs, bool mixed = false);
 
 /// The report of a sweep's finished runs (in the sweep's order): tables.md,
 /// gap.md, attempts.csv, attempts.jsonl, runs.csv and experiments.json for
@@ -90,7 +98,10 @@ Collected collect_runs(const Sweep& sweep, const std::vector<std::string>& dirs)
 /// included), objects.md and objects_attempts.csv for its isolation runs.
 /// A function of the records and the plan alone: the same bytes however the
 /// runs were split, interrupted and resumed.
-io::OutputSet report_files(const Sweep& sweep, const std::vector<trial::RunRecord>& runs);
+/// `configuration`: what experiments.json holds and the files name by its
+/// hash; null: sweep.configuration().
+io::OutputSet report_files(const Sweep& sweep, const std::vector<trial::RunRecord>& runs,
+                           const nlohmann::json& configuration = nullptr);
 
 /// A sweep on a Slurm cluster: one array task a shard, each running
 /// `binpick sweep --resume DIR --shard I/N` (its unfinished runs only, so a

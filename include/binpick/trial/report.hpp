@@ -41,6 +41,16 @@ struct ReportProvenance {
   nlohmann::json configuration;  ///< the experiments as run, seeds included
 };
 
+/// The name the results files give the configuration, which only
+/// experiments.json holds whole: "sha256:" and the SHA-256 of its compact
+/// JSON (keys sorted, no spaces; bytes that are not UTF-8 as U+FFFD).
+std::string configuration_id(const nlohmann::json& configuration);
+
+/// experiments.json, the one file of a results folder with the
+/// configuration: `tool`, version, commit, command, the configuration and
+/// its configuration_id.
+std::string experiments_json(const ReportProvenance& provenance, const std::string& tool);
+
 /// attempts.csv: one line per attempt of every run, in run order.
 /// Columns: experiment, planner, repeat, scene_seed, attempt, seed, outcome,
 /// reason, target, object, rank, score, grasp x y z [m], yaw [rad], opening [m],
