@@ -1,7 +1,7 @@
 // libFuzzer target: what `binpick report` and `binpick sweep --resume` read
 // from a sweep's folder — DIR/sweep.json (the plan: its experiments as JSON)
 // and DIR/runs/ID.json (one finished run's record) — and the report made from
-// them. The input's first byte says which file the rest is: even, sweep.json
+// them, and its page (index.html, the Markdown through cmark-gfm). The input's first byte says which file the rest is: even, sweep.json
 // (read, then the report of its runs, none of them finished); odd, the record
 // of run table2_3_separated_red_15__oracle__r0000 in a folder whose sweep.json
 // is that experiment's, one repeat, the oracle only (read, then the report).
@@ -14,6 +14,7 @@
 #include <string>
 
 #include "binpick/bench/experiment.hpp"
+#include "binpick/bench/results_page.hpp"
 #include "binpick/bench/sweep.hpp"
 #include "binpick/io/error.hpp"
 #include "binpick/trial/method.hpp"
@@ -46,6 +47,12 @@ const bench::Sweep& one_run_sweep() {
   return sweep;
 }
 
+// The report of the folder's runs and its page.
+void report(const bench::Sweep& sweep, const std::string& dir) {
+  const binpick::io::OutputSet files = bench::report_files(sweep, bench::collect_runs(sweep, {dir}).runs);
+  (void)bench::results_page(sweep, files, {});
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -53,8 +60,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     if (data[0] % 2 == 0) {
       const std::string dir = folder_with("plan", "sweep.json", data + 1, size - 1);
-      const bench::Sweep sweep = bench::open_sweep(dir);
-      (void)bench::report_files(sweep, bench::collect_runs(sweep, {dir}).runs);
+      report(bench::open_sweep(dir), dir);
     } else {
       const bench::Sweep& sweep = one_run_sweep();
       static const std::string dir = [&] {
@@ -65,7 +71,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       static const std::string id = bench::run_id(sweep.jobs().front());
       std::ofstream(fs::path(dir) / "runs" / (id + ".json"), std::ios::binary | std::ios::trunc)
           .write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
-      (void)bench::report_files(sweep, bench::collect_runs(sweep, {dir}).runs);
+      report(sweep, dir);
     }
   } catch (const binpick::io::InputError&) {
   }
