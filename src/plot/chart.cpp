@@ -186,6 +186,23 @@ std::mutex& plplot_mutex() {
   return m;
 }
 
+// PLplot ends the process when a driver it is asked for is missing: look
+// first, and throw naming the Debian package that has it. Call with the
+// mutex held.
+void require_device(const std::string& name, const char* package) {
+  static const std::vector<std::string> devices = [] {
+    int n = 256;
+    std::vector<const char*> menu(static_cast<std::size_t>(n)), names(static_cast<std::size_t>(n));
+    const char** menu_p = menu.data();
+    const char** names_p = names.data();
+    plgDevs(&menu_p, &names_p, &n);
+    return std::vector<std::string>(names.begin(), names.begin() + n);
+  }();
+  if (std::find(devices.begin(), devices.end(), name) == devices.end())
+    throw std::runtime_error("PLplot has no '" + name + "' driver here: install Debian's " + package +
+                             " (tools/install_deps.sh does)");
+}
+
 }  // namespace
 
 void Chart::validate() const {
@@ -230,6 +247,7 @@ cv::Mat3b render_image(const Chart& chart, int width, int height) {
   std::vector<unsigned char> rgb(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3, 255);
   {
     std::lock_guard<std::mutex> lock(plplot_mutex());
+    require_device("memcairo", "plplot-driver-cairo");
     plsdev("memcairo");
     plsmem(width, height, rgb.data());
     set_colours();
@@ -247,18 +265,17 @@ std::string render_svg(const Chart& chart) {
   chart.validate();
   char* data = nullptr;
   std::size_t size = 0;
+  std::lock_guard<std::mutex> lock(plplot_mutex());
+  require_device("svg", "libplplot17");
   FILE* memory = open_memstream(&data, &size);
   if (memory == nullptr) throw std::runtime_error("render_svg: open_memstream failed");
-  {
-    std::lock_guard<std::mutex> lock(plplot_mutex());
-    plsdev("svg");
-    plsfile(memory);
-    plspage(0.0, 0.0, 1100, 620, 0, 0);
-    set_colours();
-    plinit();
-    draw(chart);
-    plend();  // closes `memory`
-  }
+  plsdev("svg");
+  plsfile(memory);
+  plspage(0.0, 0.0, 1100, 620, 0, 0);
+  set_colours();
+  plinit();
+  draw(chart);
+  plend();  // closes `memory`
   std::string svg(data, size);
   std::free(data);
   return svg;

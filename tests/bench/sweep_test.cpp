@@ -1,5 +1,6 @@
 // Sweeps without the simulator's runs: the records and the plans read back
 // as themselves, grids, shards, the report from records, the Slurm scripts.
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -182,7 +183,7 @@ class SweepDir : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("binpick_sweep_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("binpick_sweep_" + std::to_string(::getpid()) + "_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     bench::Experiment e = bench::read_experiment(bench::experiment_path("table3_separated_red_8"));
     e.repeats = 2;

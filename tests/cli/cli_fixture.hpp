@@ -3,6 +3,7 @@
 // its own per test.
 #pragma once
 
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include <cstdint>
@@ -38,7 +39,7 @@ class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("binpick_cli_" + std::string(info->name()));
+    dir_ = fs::temp_directory_path() / ("binpick_cli_" + std::to_string(::getpid()) + "_" + std::string(info->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

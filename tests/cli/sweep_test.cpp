@@ -1,5 +1,6 @@
 // binpick sweep and binpick report as a user runs them: a batch killed with
 // SIGKILL and resumed, shards merged, bad folders refused.
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -48,7 +49,7 @@ class Sweep : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("binpick_sweep_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("binpick_sweep_cli_" + std::to_string(::getpid()) + "_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -3,6 +3,7 @@
 // and `binpick-driver run` in another process, talking only through the
 // sockets. A whole clear-the-bin run, a dry run, and each fault the driver
 // must stop on.
+#include <unistd.h>
 #include <signal.h>
 #include <sys/wait.h>
 
@@ -81,7 +82,7 @@ class VirtualCell : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("binpick_virtual_cell_" + std::string(info->name()));
+    dir_ = fs::temp_directory_path() / ("binpick_virtual_cell_" + std::to_string(::getpid()) + "_" + std::string(info->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -98,9 +99,9 @@ class VirtualCell : public ::testing::Test {
                             "--depth-port 0 --write-cell " + cell() + " --out " + path("serve") + " " + extra +
                             " > " + path("serve.out") + " 2> " + path("serve.err") + " & echo $! > " + path("serve.pid");
     ASSERT_EQ(std::system(cmd.c_str()), 0);
+    pid_ = std::stoi(slurp(path("serve.pid")));  // first, so that TearDown stops it whatever fails next
     for (int i = 0; i < 600 && !fs::exists(cell()); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     ASSERT_TRUE(fs::exists(cell())) << slurp(path("serve.err"));
-    pid_ = std::stoi(slurp(path("serve.pid")));
   }
   // Stops it (Ctrl-C) if it runs, and waits until it has written its --out.
   void stop_serve() {
@@ -108,8 +109,14 @@ class VirtualCell : public ::testing::Test {
     ::kill(pid_, SIGINT);
     wait_serve();
   }
+  // Waits up to a minute for it to end; then kills it, so that no server
+  // outlives its test (a failed `--until-cleared` run once ran on for hours).
   void wait_serve() {
     for (int i = 0; i < 600 && ::kill(pid_, 0) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (::kill(pid_, 0) == 0) {
+      ADD_FAILURE() << "binpick serve (pid " << pid_ << ") still ran a minute on: killed";
+      ::kill(pid_, SIGKILL);
+    }
     pid_ = -1;
   }
 

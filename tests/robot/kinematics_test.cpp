@@ -1,6 +1,7 @@
 // The UR5 URDF read by ArmModel: its forward kinematics against an independent standard-DH
 // implementation, the Jacobian against finite differences, the masses and limits against
 // FACTS.md, and clear errors for bad URDF input.
+#include <unistd.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -81,7 +82,7 @@ class BadUrdf : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("binpick_robot_" + std::string(info->name()));
+    dir_ = fs::temp_directory_path() / ("binpick_robot_" + std::to_string(::getpid()) + "_" + std::string(info->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -43,9 +43,12 @@ struct Chart {
 };
 
 /// The chart as an 8-bit BGR image, `width` x `height` px (200..4000).
-/// Same chart, same pixels.
+/// Same chart, same pixels. Throws std::runtime_error naming the package
+/// where PLplot's cairo driver is missing (PLplot itself would end the
+/// process), std::invalid_argument for a chart that fails validate().
 cv::Mat3b render_image(const Chart& chart, int width = 1100, int height = 620);
-/// The chart as SVG text. Same chart, same bytes.
+/// The chart as SVG text. Same chart, same bytes. Throws as render_image
+/// (for PLplot's svg driver).
 std::string render_svg(const Chart& chart);
 
 }  // namespace binpick::plot
