@@ -420,6 +420,10 @@ int execute(const bench::Sweep& sweep, const std::string& dir, bool fresh, const
   // The video of the sweep's first run (trial --video FILE; reproduce's
   // DIR/first_run.mp4 unless --no-video), when that run runs now.
   std::unique_ptr<VideoRecorder> video;
+  if (fresh) {  // not an earlier batch's video on this one's page
+    std::error_code ec;
+    fs::remove(fs::path(dir) / "first_run.mp4", ec);
+  }
   const std::string video_path = !o.video.empty() ? o.video : o.first_run_video ? dir + "/first_run.mp4" : "";
   const std::string video_run = all.empty() ? "" : bench::run_id(all.front());
   if (!video_path.empty() && !jobs.empty() && bench::run_id(jobs.front()) == video_run) {

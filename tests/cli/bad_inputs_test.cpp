@@ -401,6 +401,15 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
        "k.max", "", nullptr},
       {"report: a folder with no runs", "binpick report --out out empty", "empty", "",
        [](const fs::path& d) { fs::create_directories(d / "empty"); }},
+      {"report: folders of two configurations (without --mixed)", "binpick report --out out a b", "b/sweep.json",
+       "binpick report --mixed merges them anyway", [](const fs::path& d) {
+         put(d, "e.yaml", experiment_yaml("e", ""));
+         for (const auto& [folder, repeats] : std::vector<std::pair<std::string, std::string>>{{"a", "1"}, {"b", "2"}}) {
+           const std::string make = "cd " + d.string() + " && " + BINPICK_EXE + " sweep --experiment e.yaml --repeats " +
+                                    repeats + " --slurm --out " + folder + " > /dev/null 2>&1";
+           ASSERT_EQ(std::system(make.c_str()), 0) << make;
+         }
+       }},
       // Endpoints (binpick-driver status): peers that are not there, say
       // nothing, or are something else.
       {"endpoint: nobody listening", status + "127.0.0.1 --dashboard-port 1", "127.0.0.1:1", "cannot connect",
