@@ -4,6 +4,7 @@ add_library(binpick_core
   core/camera.cpp
   core/depth_image.cpp
   core/roi.cpp
+  core/task_space.cpp
   core/gripper.cpp
   core/sampling.cpp
   core/background.cpp

@@ -29,5 +29,12 @@
       <geom name="bin_stand" type="box" pos="0 0 -0.4" size="0.19 0.28 0.35" material="stand"/>
       <site name="task_space" type="box" pos="0 0 0" size="0.2 0.3 0.0005" rgba="0 0 0 0"/>
     </body>
+    <!-- A second Kinect V1 as a tote camera is often mounted: at an angle, 40 deg off vertical,
+         1.0 m from the floor's centre (0.45, 0, 0) on the far side from the robot, looking back
+         at it, the image upright (world up is image up: the robot at the top), so that the
+         robot-side wall's inner face, the side walls and the near wall's rim are in view.
+         Not used by trials: binpick render renders it when asked for it. -->
+    <camera name="kinect_tilted" pos="1.0927876096865393 0 0.766044443118978"
+            xyaxes="0 1 0 -0.766044443118978 0 0.6427876096865393" fovy="49.134342641"/>
   </worldbody>
 </mujoco>

@@ -7,10 +7,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <spdlog/spdlog.h>
 
 #include "binpick/core/planner.hpp"
+#include "binpick/core/task_space.hpp"
 #include "binpick/core/visualize.hpp"
 #include "binpick/io/camera_io.hpp"
 #include "binpick/io/config_io.hpp"
@@ -90,10 +92,12 @@ int run_plan(const PlanOptions& o, const std::string& command) {
     io::Provenance prov{"binpick", kVersion, kGitCommit, command, o.seed, "", "", ""};
     std::optional<SceneInput> builtin;
     std::string camera_note;
+    bool camera_has_pose = true;  // a built-in scene's camera has its pose
     if (!o.depth_file.empty()) {
       input.depth = io::read_depth(o.depth_file, io::DepthReadOptions{o.depth_unit_m});
       const io::CameraFile camera = io::read_camera(o.intrinsics_file, input.depth.size());
       input.camera = camera.camera;
+      camera_has_pose = camera.has_pose;
       // Logged once every input has been read: bad input gets one line.
       camera_note = "read " + o.intrinsics_file + " as " + io::to_string(camera.layout) +
                     (camera.layout == io::CameraLayout::kMatrixText ? " (image size from the depth image)" : "");
@@ -118,6 +122,31 @@ int run_plan(const PlanOptions& o, const std::string& command) {
       }
       prov.mask_source = o.mask_file;
     }
+    if (file.task_space_box) {
+      // A world box: the pixels whose depth point lies in it (with a mask,
+      // where both are).
+      const std::string key = "roi." + file.roi_form;
+      if (!camera_has_pose) {
+        throw io::InputError(o.intrinsics_file, "has no X_world_camera, and " + key + " in " + o.config_file +
+                                                    " is in the world frame: give the camera's pose as a "
+                                                    "camera_info YAML's X_world_camera (4 x 4, row-major)");
+      }
+      cv::Mat1b box_mask = task_space_box_mask(*file.task_space_box, input.camera, input.depth);
+      if (!input.roi.mask.empty()) {
+        cv::Mat1b other;
+        cv::compare(input.roi.mask, 0, other, cv::CMP_NE);
+        if (other.size() == box_mask.size()) cv::bitwise_and(box_mask, other, box_mask);
+      }
+      if (cv::countNonZero(box_mask) == 0) {
+        throw io::InputError(o.config_file, key + ": no pixel of " +
+                                                (o.depth_file.empty() ? std::string("the built-in scene") : o.depth_file) +
+                                                " has its depth point inside it (check it against X_world_camera in " +
+                                                (o.intrinsics_file.empty() ? std::string("the camera") : o.intrinsics_file) +
+                                                ")");
+      }
+      input.roi.mask = box_mask;
+      spdlog::info("task-space: {} from {}, {} pixels inside", key, o.config_file, cv::countNonZero(box_mask));
+    }
 
     PlanResult result;
     try {
@@ -125,7 +154,7 @@ int run_plan(const PlanOptions& o, const std::string& command) {
     } catch (const std::invalid_argument& e) {
       // The size check and the region check involve more than one file.
       std::string files = o.depth_file.empty() ? "built-in scene" : o.depth_file + " and " + o.intrinsics_file;
-      if (file.roi) files += " (roi from " + o.config_file + ")";
+      if (file.roi || file.task_space_box) files += " (roi from " + o.config_file + ")";
       if (!o.mask_file.empty()) files += " (mask " + o.mask_file + ")";
       throw io::InputError(files, e.what());
     }

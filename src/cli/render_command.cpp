@@ -41,6 +41,7 @@ struct RenderOptions {
   std::string scene = "bin";
   std::string noise = "kinect_v1";
   std::uint64_t seed = 0;
+  std::string camera = "kinect";  // or kinect_tilted (the bin's tote camera at 40 deg)
   std::string out;
 };
 
@@ -51,7 +52,7 @@ int run_render(const RenderOptions& o, const std::string& command) {
     sim::set_clip_planes(model.get(), 0.05, 6.0);
     sim::DataPtr data = sim::make_data(model.get());
     mj_forward(model.get(), data.get());
-    const int camera = sim::camera_id(model.get(), "kinect");
+    const int camera = sim::camera_id(model.get(), o.camera);
 
     auto renderer = sim::make_renderer(sim::RenderBackend::kOsmesa, kWidth, kHeight);
     spdlog::info("renderer: {}", renderer->description());
@@ -71,8 +72,18 @@ int run_render(const RenderOptions& o, const std::string& command) {
     frame.segmentation.convertTo(labels, CV_16U, 1.0, 1.0);  // body id + 1, 0 = nothing
     out.add("labels.png", io::encode_png(labels));
     out.add("segmentation.png", io::encode_png(colour_labels(frame.segmentation)));
-    out.add("camera.yaml", io::camera_yaml(camera_model, "kinect_v1"));
-    out.add("plan.yaml", io::roi_config_yaml(roi, "Task-space of " + path + " in image pixels (the site task_space)."));
+    out.add("camera.yaml", io::camera_yaml(camera_model, o.camera == "kinect" ? "kinect_v1" : o.camera));
+    if (o.camera == "kinect") {
+      out.add("plan.yaml", io::roi_config_yaml(roi, "Task-space of " + path + " in image pixels (the site task_space)."));
+    } else {
+      // At an angle the walls and rims fall inside any image polygon: the
+      // task-space is the tote's inner floor in the world instead.
+      out.add("plan.yaml", io::tote_config_yaml(sim::task_space_corners(model.get(), data.get()),
+                                                TaskSpaceBox::kToteHeight_m, TaskSpaceBox::kToteInset_m,
+                                                "Task-space of " + path +
+                                                    " in the world: the site task_space's corners (the tote's inner "
+                                                    "floor), for the camera " + o.camera + " at an angle."));
+    }
     nlohmann::json bodies = nlohmann::json::object();
     for (int b = 0; b < model->nbody; ++b) bodies[std::to_string(b + 1)] = mj_id2name(model.get(), mjOBJ_BODY, b) ? mj_id2name(model.get(), mjOBJ_BODY, b) : "";
     const nlohmann::json info = {{"provenance",
@@ -82,6 +93,7 @@ int run_render(const RenderOptions& o, const std::string& command) {
                                    {"command", command},
                                    {"seed", o.seed},
                                    {"scene", path},
+                                   {"camera", o.camera},
                                    {"renderer", renderer->description()}}},
                                  {"noise", synth::to_string(noise.model)},
                                  {"labels_png", "body id + 1 per pixel, 0 = nothing"},
@@ -119,6 +131,10 @@ void add_render_command(CLI::App& app, const std::string& command, std::function
       ->check([](const std::string& v) {
         return synth::noise_model_from_string(v) ? std::string() : "unknown noise model '" + v + "'";
       })
+      ->capture_default_str();
+  sub->add_option("--camera", o->camera,
+                  "The cell's camera: kinect (1.3 m overhead) or, in the bin cell, kinect_tilted (40 deg off "
+                  "vertical, the walls in view; plan on it with a world box task-space, README)")
       ->capture_default_str();
   sub->add_option("--seed", o->seed, "Noise seed")->check(CLI::NonNegativeNumber)->capture_default_str();
   sub->add_option("--out", o->out, "Output folder")->required();

@@ -309,6 +309,9 @@ const char* to_string(CameraLayout layout) {
   return "?";
 }
 
+// camera_info with whether it holds X_world_camera (has_pose may be null).
+CameraModel read_camera_info(const std::string& path, bool* has_pose);
+
 CameraFile read_camera(const std::string& path, std::optional<cv::Size> image_size) {
   if (image_size && (image_size->width <= 0 || image_size->height <= 0)) {
     throw std::invalid_argument("read_camera: image size must be positive");
@@ -319,7 +322,7 @@ CameraFile read_camera(const std::string& path, std::optional<cv::Size> image_si
   try {
     switch (file.layout) {
       case CameraLayout::kRosCameraInfo:
-        file.camera = read_camera_yaml(path);
+        file.camera = read_camera_info(path, &file.has_pose);
         break;
       case CameraLayout::kIntrinsicsJson:
         file.camera = read_intrinsics_json(path, text);
@@ -337,7 +340,10 @@ CameraFile read_camera(const std::string& path, std::optional<cv::Size> image_si
   return file;
 }
 
-CameraModel read_camera_yaml(const std::string& path) {
+CameraModel read_camera_yaml(const std::string& path) { return read_camera_info(path, nullptr); }
+
+CameraModel read_camera_info(const std::string& path, bool* has_pose) {
+  if (has_pose) *has_pose = false;
   check_file(path, "a camera YAML file");
 
   // const: operator[] on a non-const node would insert the keys it looks up.
@@ -432,6 +438,7 @@ CameraModel read_camera_yaml(const std::string& path) {
       for (int c = 0; c < 4; ++c) M(r, c) = v[static_cast<std::size_t>(4 * r + c)];
     }
     camera.X_world_camera.matrix() = M;
+    if (has_pose) *has_pose = true;
   }
 
   try {

@@ -2,7 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -179,13 +181,44 @@ cv::Point2d read_point(const std::string& source, const std::string& key, const 
           detail::to_double(source, key + "[1]", node[1])};
 }
 
-RegionOfInterest read_roi(const std::string& source, const YAML::Node& node) {
+Eigen::Vector3d read_point3(const std::string& source, const std::string& key, const YAML::Node& node) {
+  if (!node.IsSequence() || node.size() != 3) {
+    fail(source, key, node, "expected a point [x, y, z] in metres, got " + detail::describe_node(node));
+  }
+  return {detail::to_double(source, key + "[0]", node[0]), detail::to_double(source, key + "[1]", node[1]),
+          detail::to_double(source, key + "[2]", node[2])};
+}
+
+// The world forms' sub-keys: each given once, none unknown.
+std::map<std::string, YAML::Node> read_sub_keys(const std::string& source, const std::string& key,
+                                                const YAML::Node& value, const std::vector<std::string>& allowed,
+                                                const std::vector<std::string>& required) {
+  std::string names;
+  for (const auto& a : allowed) names += (names.empty() ? "" : ", ") + a;
+  if (!value.IsMap()) fail(source, key, value, "expected a mapping of " + names + ", got " + detail::describe_node(value));
+  std::map<std::string, YAML::Node> out;
+  for (const auto& item : value) {
+    const std::string dotted = detail::key_name(source, key, item.first);
+    const std::string name = dotted.substr(key.size() + 1);
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+      fail(source, dotted, item.first, "unknown key (" + key + " has " + names + ")");
+    }
+    if (!out.emplace(name, item.second).second) fail(source, dotted, item.first, "duplicate key");
+  }
+  for (const auto& r : required) {
+    if (out.count(r) == 0) fail(source, key, value, "missing " + r + " (" + key + " has " + names + ")");
+  }
+  return out;
+}
+
+void read_roi(const std::string& source, const YAML::Node& node, PlanFile& file) {
   if (!node.IsMap() || node.size() != 1) {
-    fail(source, "roi", node, "expected a mapping with exactly one of rectangle, polygon");
+    fail(source, "roi", node, "expected a mapping with exactly one of rectangle, polygon, box, tote");
   }
   const auto entry = *node.begin();
   const std::string key = detail::key_name(source, "roi", entry.first);
   const YAML::Node value = entry.second;
+  file.roi_form = key.substr(4);
   if (key == "roi.rectangle") {
     if (!value.IsSequence() || value.size() != 4) {
       fail(source, key, value,
@@ -200,7 +233,8 @@ RegionOfInterest read_roi(const std::string& source, const YAML::Node& node) {
     if (!(v[0] < v[2] && v[1] < v[3])) {
       fail(source, key, value, "needs x0 < x1 and y0 < y1");
     }
-    return RegionOfInterest::rectangle(v[0], v[1], v[2], v[3]);
+    file.roi = RegionOfInterest::rectangle(v[0], v[1], v[2], v[3]);
+    return;
   }
   if (key == "roi.polygon") {
     if (!value.IsSequence() || value.size() < 3) {
@@ -214,9 +248,48 @@ RegionOfInterest read_roi(const std::string& source, const YAML::Node& node) {
     for (std::size_t i = 0; i < value.size(); ++i) {
       roi.polygon.push_back(read_point(source, key + "[" + std::to_string(i) + "]", value[i]));
     }
-    return roi;
+    file.roi = roi;
+    return;
   }
-  fail(source, key, entry.first, "unknown key (expected rectangle or polygon)");
+  if (key == "roi.box") {
+    const auto sub = read_sub_keys(source, key, value, {"min", "max"}, {"min", "max"});
+    const Eigen::Vector3d lo = read_point3(source, key + ".min", sub.at("min"));
+    const Eigen::Vector3d hi = read_point3(source, key + ".max", sub.at("max"));
+    try {
+      file.task_space_box = TaskSpaceBox::axis_aligned(lo, hi);
+    } catch (const std::invalid_argument& e) {
+      fail(source, key, value, e.what());
+    }
+    return;
+  }
+  if (key == "roi.tote") {
+    const auto sub =
+        read_sub_keys(source, key, value, {"corners", "height_m", "inset_m", "below_m"}, {"corners"});
+    const YAML::Node corners = sub.at("corners");
+    if (!corners.IsSequence() || corners.size() != 4) {
+      fail(source, key + ".corners", corners,
+           "expected the 4 corners of the tote's inner floor [[x, y, z], ...] in order around it, got " +
+               detail::describe_node(corners) +
+               (corners.IsSequence() ? " of " + std::to_string(corners.size()) + " points" : std::string()));
+    }
+    std::array<Eigen::Vector3d, 4> c;
+    for (std::size_t i = 0; i < 4; ++i) {
+      c[i] = read_point3(source, key + ".corners[" + std::to_string(i) + "]", corners[i]);
+    }
+    auto number = [&](const std::string& name, double fallback) {
+      return sub.count(name) ? detail::to_double(source, key + "." + name, sub.at(name)) : fallback;
+    };
+    const double height = number("height_m", TaskSpaceBox::kToteHeight_m);
+    const double inset = number("inset_m", TaskSpaceBox::kToteInset_m);
+    const double below = number("below_m", TaskSpaceBox::kToteBelow_m);
+    try {
+      file.task_space_box = TaskSpaceBox::tote(c, height, inset, below);
+    } catch (const std::invalid_argument& e) {
+      fail(source, key, value, e.what());
+    }
+    return;
+  }
+  fail(source, key, entry.first, "unknown key (expected rectangle, polygon, box or tote)");
 }
 
 /// JSON number, or null where JSON has no number (NaN, infinity).
@@ -259,7 +332,7 @@ PlanFile parse_plan_config(const std::string& yaml_text, const std::string& sour
     if (!seen.insert(key).second) fail(source, key, entry.first, "duplicate key");
     const YAML::Node value = entry.second;
     if (key == "roi") {
-      file.roi = read_roi(source, value);
+      read_roi(source, value, file);
     } else if (sections.count(key) > 0) {
       if (!value.IsMap()) {
         fail(source, key, value, "expected a mapping, got " + detail::describe_node(value));
@@ -334,6 +407,19 @@ std::string roi_config_yaml(const RegionOfInterest& roi, const std::string& comm
     yaml << (i ? ", " : "") << "[" << roi.polygon[i].x << ", " << roi.polygon[i].y << "]";
   }
   yaml << "]\n";
+  return yaml.str();
+}
+
+std::string tote_config_yaml(const std::array<Eigen::Vector3d, 4>& corners_world, double height_m, double inset_m,
+                             const std::string& comment) {
+  std::ostringstream yaml;
+  yaml.precision(12);  // millimetres and far below; 17 digits would show 0.29999999999999999
+  yaml << "# " << comment << "\nroi:\n  tote:\n    corners: [";
+  for (std::size_t i = 0; i < corners_world.size(); ++i) {
+    const Eigen::Vector3d& c = corners_world[i];
+    yaml << (i ? ", " : "") << "[" << c.x() << ", " << c.y() << ", " << c.z() << "]";
+  }
+  yaml << "]\n    height_m: " << height_m << "\n    inset_m: " << inset_m << "\n";
   return yaml.str();
 }
 

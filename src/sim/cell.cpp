@@ -79,7 +79,7 @@ int camera_id(const mjModel* model, const std::string& name) {
   return id;
 }
 
-RegionOfInterest task_space_roi(const mjModel* model, const mjData* data, const CameraModel& camera) {
+std::array<Eigen::Vector3d, 4> task_space_corners(const mjModel* model, const mjData* data) {
   const int site = mj_name2id(model, mjOBJ_SITE, "task_space");
   if (site < 0 || model->site_type[site] != mjGEOM_BOX) {
     throw ModelError("the model has no box site 'task_space' marking the task-space");
@@ -89,10 +89,18 @@ RegionOfInterest task_space_roi(const mjModel* model, const mjData* data, const 
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) R(r, c) = data->site_xmat[9 * site + 3 * r + c];
   const double* half = model->site_size + 3 * site;
+  std::array<Eigen::Vector3d, 4> corners;
+  int i = 0;
+  for (const auto& [sx, sy] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+    corners[static_cast<std::size_t>(i++)] = centre + R * Eigen::Vector3d(sx * half[0], sy * half[1], half[2]);
+  }
+  return corners;
+}
+
+RegionOfInterest task_space_roi(const mjModel* model, const mjData* data, const CameraModel& camera) {
   const Eigen::Isometry3d X_camera_world = camera.X_world_camera.inverse();
   RegionOfInterest roi;
-  for (const auto& [sx, sy] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
-    const Eigen::Vector3d corner_world = centre + R * Eigen::Vector3d(sx * half[0], sy * half[1], half[2]);
+  for (const Eigen::Vector3d& corner_world : task_space_corners(model, data)) {
     roi.polygon.push_back(project(camera.intrinsics, X_camera_world * corner_world));
   }
   return roi;

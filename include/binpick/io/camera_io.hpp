@@ -37,6 +37,9 @@ const char* to_string(CameraLayout layout);
 struct CameraFile {
   CameraModel camera;
   CameraLayout layout = CameraLayout::kRosCameraInfo;
+  /// Whether the file gave the camera's pose (camera_info's X_world_camera);
+  /// without it X_world_camera is the identity.
+  bool has_pose = false;
 };
 
 /// Reads a camera in any of the three layouts: .yaml/.yml is camera_info,

@@ -11,7 +11,11 @@
 //   kmeans:     {clusters, max_iterations, restarts, tolerance_px, max_points}
 //   axis:       {formula: standard|paper_printed}
 //   gdi:        {score: max_deviation|free_fraction, samples_along, samples_across, insertion_depth_m}
-//   roi:        {rectangle: [x0, y0, x1, y1]}  or  {polygon: [[x, y], ...]}
+//   roi:        {rectangle: [x0, y0, x1, y1]}  or  {polygon: [[x, y], ...]}   (image pixels)
+//          or   {box: {min: [x, y, z], max: [x, y, z]}}                       (world, metres)
+//          or   {tote: {corners: [[x, y, z] x 4], height_m, inset_m, below_m}} (world, metres)
+//   The world forms need the camera's X_world_camera; a pixel is in the
+//   task-space when its depth point lies in the box (core/task_space.hpp).
 #pragma once
 
 #include <optional>
@@ -20,12 +24,15 @@
 #include <nlohmann/json.hpp>
 
 #include "binpick/core/planner.hpp"
+#include "binpick/core/task_space.hpp"
 
 namespace binpick::io {
 
 struct PlanFile {
   PlanConfig config;
-  std::optional<RegionOfInterest> roi;
+  std::optional<RegionOfInterest> roi;  ///< roi.rectangle or roi.polygon
+  std::optional<TaskSpaceBox> task_space_box;  ///< roi.box or roi.tote
+  std::string roi_form;  ///< "rectangle", "polygon", "box", "tote"; "" without roi
 };
 
 /// Reads and validates a planner configuration. Throws InputError naming the
@@ -39,6 +46,11 @@ PlanFile parse_plan_config(const std::string& yaml_text, const std::string& sour
 /// A planner configuration holding only `roi` (the polygon), preceded by a
 /// `# comment` line; read_plan_config reads it back exactly.
 std::string roi_config_yaml(const RegionOfInterest& roi, const std::string& comment);
+
+/// A planner configuration holding only `roi.tote` (a tote's inner floor
+/// corners, world, metres), preceded by a `# comment` line.
+std::string tote_config_yaml(const std::array<Eigen::Vector3d, 4>& corners_world, double height_m, double inset_m,
+                             const std::string& comment);
 
 /// The configuration as JSON, for results files.
 nlohmann::json plan_config_json(const PlanConfig& config);

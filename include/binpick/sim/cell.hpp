@@ -3,6 +3,7 @@
 // task-space).
 #pragma once
 
+#include <array>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -49,6 +50,11 @@ void set_clip_planes(mjModel* model, double near_m, double far_m);
 
 /// The id of camera `name`; throws ModelError naming the model when absent.
 int camera_id(const mjModel* model, const std::string& name);
+
+/// The four corners of the top face of the box site "task_space" (the bin's
+/// inner floor), in order around it [m, world]. Throws ModelError when the
+/// model has no such site.
+std::array<Eigen::Vector3d, 4> task_space_corners(const mjModel* model, const mjData* data);
 
 /// The task-space: the top face of the box site "task_space" projected into
 /// `camera`'s image, as the region of interest of the grasp core. Throws
