@@ -33,6 +33,11 @@ binpick_add_test(sim_tests
           sim/sleep_test.cpp sim/oracle_test.cpp
   LIBS binpick::sim binpick::experiments binpick::driver opencv_imgproc)
 
+# 20 settled bin scenes seen by the tilted camera, planned three ways.
+binpick_add_test(tilted_tote_tests
+  SOURCES sim/tilted_tote_test.cpp
+  LIBS binpick::sim)
+
 binpick_add_test(bench_tests
   SOURCES bench/sweep_test.cpp bench/charts_test.cpp
   LIBS binpick::experiments)

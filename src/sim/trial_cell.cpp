@@ -284,6 +284,14 @@ cv::Mat3b TrialCell::render_rgb(const std::string& camera) {
   return renderer_->render(model_.get(), view(), camera_id(model_.get(), camera), {false, true, false}).rgb;
 }
 
+Frame TrialCell::render_camera(const std::string& camera, const RenderRequest& request) {
+  return renderer_->render(model_.get(), view(), camera_id(model_.get(), camera), request);
+}
+
+CameraModel TrialCell::camera_model_of(const std::string& camera) {
+  return camera_model(model_.get(), view(), camera_id(model_.get(), camera), renderer_->width(), renderer_->height());
+}
+
 cv::Mat1i TrialCell::object_segmentation() {
   const cv::Mat1i bodies = renderer_->render(model_.get(), view(), camera_, {false, false, true}).segmentation;
   std::vector<int> object_of_body(static_cast<std::size_t>(model_->nbody), -1);

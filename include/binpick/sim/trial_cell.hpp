@@ -114,6 +114,11 @@ class TrialCell final : public trial::DepthSource,
   /// An RGB frame of a camera of the cell: "kinect" or "overview" (for
   /// pictures and videos).
   cv::Mat3b render_rgb(const std::string& camera = "kinect");
+  /// A frame of any camera of the cell (the bin's kinect_tilted, say) as it
+  /// is now, noise-free, at the Kinect's 640 x 480, and that camera's model.
+  /// Throws ModelError for a camera the cell does not have.
+  Frame render_camera(const std::string& camera, const RenderRequest& request);
+  CameraModel camera_model_of(const std::string& camera);
   /// What the Kinect sees now, as the index of the object at each pixel
   /// (into object_bodies()), -1 for anything else: ground truth, for the
   /// simulation's own planners.
