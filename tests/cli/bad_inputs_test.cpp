@@ -314,6 +314,28 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
        [](const fs::path& d) { put(d, "margin.yaml", std::string("filter:\n  depth_margin_m: -1\n")); }},
       {"config: a misspelt key", "binpick plan --config typo.yaml --out out", "typo.yaml", "kmeans.clustres",
        [](const fs::path& d) { put(d, "typo.yaml", std::string("kmeans:\n  clustres: 8\n")); }},
+      {"config: a world box with min above max", "binpick plan --config box.yaml --out out", "box.yaml",
+       "roi.box: task-space box: min z",
+       [](const fs::path& d) { put(d, "box.yaml", std::string("roi:\n  box: {min: [0, 0, 0.5], max: [1, 1, 0.2]}\n")); }},
+      {"config: tote corners that are not a rectangle", "binpick plan --config tote.yaml --out out", "tote.yaml",
+       "not a rectangle",
+       [](const fs::path& d) {
+         put(d, "tote.yaml", std::string("roi:\n  tote: {corners: [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]]}\n"));
+       }},
+      {"config: a world box, the camera without X_world_camera",
+       "binpick plan --depth depth.png --intrinsics K.txt --config box.yaml --out out", "K.txt", "X_world_camera",
+       [](const fs::path& d) {
+         put(d, "depth.png", depth_png());
+         put(d, "K.txt", std::string("525 0 319.5\n0 525 239.5\n0 0 1\n"));
+         put(d, "box.yaml", std::string("roi:\n  box: {min: [-1, -1, -0.1], max: [1, 1, 0.3]}\n"));
+       }},
+      {"config: a world box that no pixel's point lies in",
+       "binpick plan --depth depth.png --intrinsics camera.yaml --config box.yaml --out out", "box.yaml", "no pixel",
+       [](const fs::path& d) {
+         camera(d);
+         put(d, "depth.png", depth_png());
+         put(d, "box.yaml", std::string("roi:\n  box: {min: [-1, -1, 0.5], max: [1, 1, 1]}\n"));
+       }},
       // Meshes (binpick objects import).
       {"mesh: no such file", import + "missing.obj", "missing.obj", "no such file", nullptr},
       {"mesh: NaN or infinite vertices", import + "nan.stl", "nan.stl", "NaN or infinite",
@@ -371,6 +393,8 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
        [](const fs::path& d) {
          put(d, "broken.xml", std::string("<mujoco><worldbody><geom type=\"box\" size=\"-1\"/></worldbody></mujoco>"));
        }},
+      {"scene: a camera it does not have", "binpick render --out out --scene table --camera kinect_tilted",
+       "cell_table.xml", "kinect_tilted", nullptr},
       {"scene: no Kinect camera in it", "binpick render --out out --scene nocamera.xml", "nocamera.xml", "kinect",
        [](const fs::path& d) {
          put(d, "nocamera.xml",

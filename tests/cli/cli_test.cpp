@@ -301,6 +301,49 @@ TEST_F(Cli, RenderedCellsPlanToGraspsOnObjects) {
   }
 }
 
+// The README's worked example: the bin seen at 40 deg, planned on with the
+// tote's inner floor as the task-space (the plan.yaml render writes for the
+// tilted camera) and with the same box given by its corners (roi.box).
+TEST_F(Cli, ATiltedFramePlansInsideTheToteWithAWorldTaskSpace) {
+  const std::string d = path("tilted");
+  const Outcome r = run("render --scene bin --camera kinect_tilted --seed 3 --out " + d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(slurp(d + "/plan.yaml").find("tote:"), std::string::npos);
+  EXPECT_NE(slurp(d + "/camera.yaml").find("X_world_camera"), std::string::npos);
+  const std::string frame = "plan --depth " + d + "/depth.png --intrinsics " + d + "/camera.yaml ";
+  std::ofstream(d + "/box.yaml") << "roi:\n  box: {min: [0.26, -0.29, -0.0295], max: [0.64, 0.29, 0.3005]}\n";
+  for (const char* config : {"plan.yaml", "box.yaml"}) {
+    const Outcome p = run(frame + "--config " + d + "/" + config + " --out " + d + "/plan_" + config);
+    ASSERT_EQ(p.code, 0) << p.err;
+    EXPECT_NE(p.err.find("pixels inside"), std::string::npos) << p.err;
+    const auto json = nlohmann::json::parse(slurp(d + "/plan_" + config + "/grasps.json"));
+    ASSERT_EQ(json["grasps"].size(), 5u) << config;
+    for (const auto& g : json["grasps"]) {
+      const auto& c = g["centre_world_m"];
+      // On an object inside the inner faces: none on a wall or rim.
+      EXPECT_GT(c[0].get<double>(), 0.26) << config;
+      EXPECT_LT(c[0].get<double>(), 0.64) << config;
+      EXPECT_LT(std::abs(c[1].get<double>()), 0.29) << config;
+      EXPECT_GT(c[2].get<double>(), 0.015) << config;
+    }
+  }
+  const auto tote = nlohmann::json::parse(slurp(d + "/plan_plan.yaml/grasps.json"));
+  const auto box = nlohmann::json::parse(slurp(d + "/plan_box.yaml/grasps.json"));
+  EXPECT_EQ(tote["grasps"], box["grasps"]);
+  // Without it, the whole image: grasps on the tote's walls and its stand.
+  const Outcome w = run(frame + "--out " + d + "/plan_whole");
+  ASSERT_EQ(w.code, 0) << w.err;
+  int outside = 0;
+  const auto whole = nlohmann::json::parse(slurp(d + "/plan_whole/grasps.json"));
+  for (const auto& g : whole["grasps"]) {
+    const auto& c = g["centre_world_m"];
+    if (!(c[0].get<double>() > 0.26 && c[0].get<double>() < 0.64 && std::abs(c[1].get<double>()) < 0.29 &&
+          c[2].get<double>() > -0.005))
+      ++outside;
+  }
+  EXPECT_GE(outside, 2);
+}
+
 TEST_F(Cli, RenderSameSeedSameBytes) {
   ASSERT_EQ(run("render --scene table --seed 5 --out " + path("a")).code, 0);
   ASSERT_EQ(run("render --scene table --seed 5 --out " + path("b")).code, 0);

@@ -87,12 +87,56 @@ TEST(ConfigIo, EveryPlannerNameIsAccepted) {
   }
 }
 
+TEST(ConfigIo, ABoxInTheWorldIsTheTaskSpace) {
+  const PlanFile file = parse_plan_config("roi:\n  box: {min: [0.26, -0.29, -0.03], max: [0.64, 0.29, 0.3]}\n", "b.yaml");
+  EXPECT_FALSE(file.roi.has_value());
+  ASSERT_TRUE(file.task_space_box.has_value());
+  EXPECT_EQ(file.roi_form, "box");
+  EXPECT_TRUE(file.task_space_box->contains({0.45, 0.0, 0.0}));
+  EXPECT_FALSE(file.task_space_box->contains({0.25, 0.0, 0.1}));
+  EXPECT_NEAR(file.task_space_box->half_size_m.x(), 0.19, 1e-12);
+}
+
+TEST(ConfigIo, ToteConfigReadsBack) {
+  const std::array<Eigen::Vector3d, 4> corners = {Eigen::Vector3d(0.25, -0.3, 0.0005), Eigen::Vector3d(0.65, -0.3, 0.0005),
+                                                  Eigen::Vector3d(0.65, 0.3, 0.0005), Eigen::Vector3d(0.25, 0.3, 0.0005)};
+  const std::string yaml = tote_config_yaml(corners, 0.3, 0.01, "a tote");
+  EXPECT_NE(yaml.find("corners: [[0.25, -0.3, 0.0005], [0.65, -0.3, 0.0005]"), std::string::npos) << yaml;
+  const PlanFile file = parse_plan_config(yaml, "t.yaml");
+  ASSERT_TRUE(file.task_space_box.has_value());
+  EXPECT_EQ(file.roi_form, "tote");
+  const TaskSpaceBox expected = TaskSpaceBox::tote(corners, 0.3, 0.01);
+  EXPECT_TRUE(file.task_space_box->X_world_box.isApprox(expected.X_world_box, 1e-12));
+  EXPECT_TRUE(file.task_space_box->half_size_m.isApprox(expected.half_size_m, 1e-12));
+  // below_m given: the box reaches that far under the floor.
+  const PlanFile deep = parse_plan_config(
+      "roi: {tote: {corners: [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], height_m: 0.2, inset_m: 0, below_m: 0.1}}",
+      "t.yaml");
+  EXPECT_TRUE(deep.task_space_box->contains({0.5, 0.5, -0.099}));
+  EXPECT_FALSE(deep.task_space_box->contains({0.5, 0.5, -0.101}));
+  EXPECT_TRUE(deep.task_space_box->contains({0.5, 0.5, 0.199}));
+}
+
+TEST(ConfigIo, BadBoxesAndTotesAreRejectedWithTheirKey) {
+  expect_rejected("roi: {box: {min: [0, 0, 0]}}", "roi.box: missing max");
+  expect_rejected("roi: {box: {min: [0, 0, 0], max: [1, 1]}}", "roi.box.max: expected a point [x, y, z]");
+  expect_rejected("roi: {box: {min: [0, 0, 0], max: [1, 1, .nan]}}", "roi.box.max[2]: expected a finite number");
+  expect_rejected("roi: {box: {min: [0, 2, 0], max: [1, 1, 1]}}", "roi.box: task-space box: min y (2) must be below");
+  expect_rejected("roi: {box: {min: [0, 0, 0], max: [1, 1, 1], margin: 1}}", "roi.box.margin: unknown key");
+  expect_rejected("roi: {box: [0, 0, 0, 1, 1, 1]}", "roi.box: expected a mapping of min, max");
+  expect_rejected("roi: {tote: {height_m: 0.2}}", "roi.tote: missing corners");
+  expect_rejected("roi: {tote: {corners: [[0, 0, 0], [1, 0, 0], [1, 1, 0]]}}", "roi.tote.corners: expected the 4 corners");
+  expect_rejected("roi: {tote: {corners: [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]]}}", "roi.tote: tote: the corners are not a rectangle");
+  expect_rejected("roi: {tote: {corners: [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], height_m: -1}}", "tote height must be in");
+  expect_rejected("roi: {tote: {corners: [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], inset_m: 0.6}}", "leaves nothing");
+}
+
 TEST(ConfigIo, UnknownKeysAreRejectedWithDottedName) {
   expect_rejected("topn: 5", "topn: unknown key");
   expect_rejected("gripper: {opening: 30}", "gripper.opening: unknown key");
   expect_rejected("kmeans:\n  k: 6\n", "kmeans.k: unknown key");
   expect_rejected("gdi: {score: max_deviation, samples: 4}", "gdi.samples: unknown key");
-  expect_rejected("roi: {circle: [1, 2, 3]}", "roi.circle: unknown key");
+  expect_rejected("roi: {circle: [1, 2, 3]}", "roi.circle: unknown key (expected rectangle, polygon, box or tote)");
 }
 
 TEST(ConfigIo, OutOfRangeValuesAreRejectedByValidate) {
