@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <spdlog/spdlog.h>
@@ -165,7 +166,18 @@ int run_plan(const PlanOptions& o, const std::string& command) {
 
     // Outputs, written together.
     io::OutputSet out;
-    out.add("grasps.json", io::plan_result_json(prov, config, input, result).dump(2) + "\n");
+    nlohmann::json record = io::plan_result_json(prov, config, input, result);
+    if (file.task_space_box) {
+      // The world box the mask came from, as the core holds it.
+      const TaskSpaceBox& box = *file.task_space_box;
+      nlohmann::json X = nlohmann::json::array();
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) X.push_back(box.X_world_box.matrix()(r, c));
+      record["roi"]["world_box"] = {{"form", file.roi_form},
+                                    {"X_world_box", X},
+                                    {"half_size_m", {box.half_size_m.x(), box.half_size_m.y(), box.half_size_m.z()}}};
+    }
+    out.add("grasps.json", record.dump(2) + "\n");
     std::size_t panels = 0;
     if (!o.no_pictures) {
       const StagePictures pictures = draw_stages(config, input, result);

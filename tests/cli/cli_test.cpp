@@ -318,6 +318,8 @@ TEST_F(Cli, ATiltedFramePlansInsideTheToteWithAWorldTaskSpace) {
     EXPECT_NE(p.err.find("pixels inside"), std::string::npos) << p.err;
     const auto json = nlohmann::json::parse(slurp(d + "/plan_" + config + "/grasps.json"));
     ASSERT_EQ(json["grasps"].size(), 5u) << config;
+    EXPECT_EQ(json["roi"]["world_box"]["form"], std::string(config) == "plan.yaml" ? "tote" : "box");
+    EXPECT_NEAR(json["roi"]["world_box"]["half_size_m"][0].get<double>(), 0.19, 1e-9);
     for (const auto& g : json["grasps"]) {
       const auto& c = g["centre_world_m"];
       // On an object inside the inner faces: none on a wall or rim.
