@@ -134,9 +134,15 @@ int run_plan(const PlanOptions& o, const std::string& command) {
       }
       cv::Mat1b box_mask = task_space_box_mask(*file.task_space_box, input.camera, input.depth);
       if (!input.roi.mask.empty()) {
+        if (input.roi.mask.size() != box_mask.size()) {
+          throw io::InputError(o.depth_file + " and " + o.intrinsics_file + " (mask " + o.mask_file + ")",
+                               "roi mask is " + std::to_string(input.roi.mask.cols) + " x " +
+                                   std::to_string(input.roi.mask.rows) + " px, the image " +
+                                   std::to_string(box_mask.cols) + " x " + std::to_string(box_mask.rows));
+        }
         cv::Mat1b other;
         cv::compare(input.roi.mask, 0, other, cv::CMP_NE);
-        if (other.size() == box_mask.size()) cv::bitwise_and(box_mask, other, box_mask);
+        cv::bitwise_and(box_mask, other, box_mask);
       }
       if (cv::countNonZero(box_mask) == 0) {
         throw io::InputError(o.config_file, key + ": no pixel of " +

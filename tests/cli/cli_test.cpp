@@ -332,6 +332,21 @@ TEST_F(Cli, ATiltedFramePlansInsideTheToteWithAWorldTaskSpace) {
   const auto tote = nlohmann::json::parse(slurp(d + "/plan_plan.yaml/grasps.json"));
   const auto box = nlohmann::json::parse(slurp(d + "/plan_box.yaml/grasps.json"));
   EXPECT_EQ(tote["grasps"], box["grasps"]);
+  // With a mask as well, the region is where both are: here the image's
+  // left half; a mask of another size is refused.
+  cv::Mat1b left(480, 640, uchar{0});
+  left.colRange(0, 320).setTo(255);
+  cv::imwrite(d + "/left.png", left);
+  cv::imwrite(d + "/small.png", cv::Mat1b(240, 320, uchar{255}));
+  const Outcome m = run(frame + "--config " + d + "/plan.yaml --mask " + d + "/left.png --out " + d + "/plan_left");
+  ASSERT_EQ(m.code, 0) << m.err;
+  for (const auto& g : nlohmann::json::parse(slurp(d + "/plan_left/grasps.json"))["grasps"]) {
+    EXPECT_LT(g["centre_px"][0].get<double>(), 320.0);
+  }
+  const Outcome s = run(frame + "--config " + d + "/plan.yaml --mask " + d + "/small.png --out " + d + "/plan_small");
+  EXPECT_EQ(s.code, 2);
+  EXPECT_NE(s.err.find("small.png"), std::string::npos) << s.err;
+  EXPECT_NE(s.err.find("320 x 240"), std::string::npos) << s.err;
   // Without it, the whole image: grasps on the tote's walls and its stand.
   const Outcome w = run(frame + "--out " + d + "/plan_whole");
   ASSERT_EQ(w.code, 0) << w.err;
