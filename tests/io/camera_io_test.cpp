@@ -251,6 +251,21 @@ TEST(ReadCamera, EachLayoutByItsExtension) {
   EXPECT_EQ(std::string(to_string(CameraLayout::kMatrixText)), "3 x 3 matrix text");
 }
 
+// A world task-space needs the camera's pose: only camera_info's
+// X_world_camera gives it.
+TEST(ReadCamera, SaysWhetherTheFileGaveThePose) {
+  TempDir dir;
+  EXPECT_FALSE(read_camera(dir.write("kinect.yaml", ros_yaml())).has_pose);
+  CameraModel posed;
+  posed.X_world_camera.translate(Eigen::Vector3d(0.45, 0.0, 1.3));
+  const CameraFile with = read_camera(dir.write("posed.yaml", camera_yaml(posed)));
+  EXPECT_TRUE(with.has_pose);
+  EXPECT_TRUE(with.camera.X_world_camera.matrix().isApprox(posed.X_world_camera.matrix()));
+  EXPECT_FALSE(read_camera(dir.write("primesense.intr", std::string(kIntr))).has_pose);
+  EXPECT_FALSE(read_camera(dir.write("K.txt", std::string("525 0 319.5\n0 525 239.5\n0 0 1\n")), cv::Size(640, 480))
+                   .has_pose);
+}
+
 TEST(ReadCamera, AnotherExtensionIsReadAsWhatItsTextLooksLike) {
   TempDir dir;
   EXPECT_EQ(read_camera(dir.write("camera.cam", ros_yaml())).layout, CameraLayout::kRosCameraInfo);
