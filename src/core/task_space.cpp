@@ -36,9 +36,9 @@ TaskSpaceBox TaskSpaceBox::tote(const std::array<Eigen::Vector3d, 4>& corners_wo
   for (const auto& c : corners_world) {
     if (!finite(c)) throw std::invalid_argument("tote: a corner is not finite");
   }
-  detail::check_range("tote height", height_m, 0.0, 10.0, true);
-  detail::check_range("tote inset", inset_m, 0.0, 10.0);
-  detail::check_range("tote below", below_m, 0.0, 10.0);
+  detail::check_range("tote height_m", height_m, 0.0, 10.0, true);
+  detail::check_range("tote inset_m", inset_m, 0.0, 10.0);
+  detail::check_range("tote below_m", below_m, 0.0, 10.0);
   const Eigen::Vector3d u = corners_world[1] - corners_world[0];
   const Eigen::Vector3d v = corners_world[3] - corners_world[0];
   const double lu = u.norm();

@@ -181,6 +181,11 @@ cv::Point2d read_point(const std::string& source, const std::string& key, const 
           detail::to_double(source, key + "[1]", node[1])};
 }
 
+// The core's message without its own prefix: the key says what it is about.
+std::string without_prefix(const std::string& what, const std::string& prefix) {
+  return what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
+}
+
 Eigen::Vector3d read_point3(const std::string& source, const std::string& key, const YAML::Node& node) {
   if (!node.IsSequence() || node.size() != 3) {
     fail(source, key, node, "expected a point [x, y, z] in metres, got " + detail::describe_node(node));
@@ -258,7 +263,7 @@ void read_roi(const std::string& source, const YAML::Node& node, PlanFile& file)
     try {
       file.task_space_box = TaskSpaceBox::axis_aligned(lo, hi);
     } catch (const std::invalid_argument& e) {
-      fail(source, key, value, e.what());
+      fail(source, key, value, without_prefix(e.what(), "task-space box: "));
     }
     return;
   }
@@ -285,7 +290,7 @@ void read_roi(const std::string& source, const YAML::Node& node, PlanFile& file)
     try {
       file.task_space_box = TaskSpaceBox::tote(c, height, inset, below);
     } catch (const std::invalid_argument& e) {
-      fail(source, key, value, e.what());
+      fail(source, key, value, without_prefix(e.what(), "tote: "));
     }
     return;
   }

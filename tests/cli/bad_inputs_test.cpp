@@ -315,7 +315,7 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
       {"config: a misspelt key", "binpick plan --config typo.yaml --out out", "typo.yaml", "kmeans.clustres",
        [](const fs::path& d) { put(d, "typo.yaml", std::string("kmeans:\n  clustres: 8\n")); }},
       {"config: a world box with min above max", "binpick plan --config box.yaml --out out", "box.yaml",
-       "roi.box: task-space box: min z",
+       "roi.box: min z (0.5) must be below max z (0.2)",
        [](const fs::path& d) { put(d, "box.yaml", std::string("roi:\n  box: {min: [0, 0, 0.5], max: [1, 1, 0.2]}\n")); }},
       {"config: tote corners that are not a rectangle", "binpick plan --config tote.yaml --out out", "tote.yaml",
        "not a rectangle",

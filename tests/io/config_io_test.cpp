@@ -121,13 +121,13 @@ TEST(ConfigIo, BadBoxesAndTotesAreRejectedWithTheirKey) {
   expect_rejected("roi: {box: {min: [0, 0, 0]}}", "roi.box: missing max");
   expect_rejected("roi: {box: {min: [0, 0, 0], max: [1, 1]}}", "roi.box.max: expected a point [x, y, z]");
   expect_rejected("roi: {box: {min: [0, 0, 0], max: [1, 1, .nan]}}", "roi.box.max[2]: expected a finite number");
-  expect_rejected("roi: {box: {min: [0, 2, 0], max: [1, 1, 1]}}", "roi.box: task-space box: min y (2) must be below");
+  expect_rejected("roi: {box: {min: [0, 2, 0], max: [1, 1, 1]}}", "roi.box: min y (2) must be below max y (1)");
   expect_rejected("roi: {box: {min: [0, 0, 0], max: [1, 1, 1], margin: 1}}", "roi.box.margin: unknown key");
   expect_rejected("roi: {box: [0, 0, 0, 1, 1, 1]}", "roi.box: expected a mapping of min, max");
   expect_rejected("roi: {tote: {height_m: 0.2}}", "roi.tote: missing corners");
   expect_rejected("roi: {tote: {corners: [[0, 0, 0], [1, 0, 0], [1, 1, 0]]}}", "roi.tote.corners: expected the 4 corners");
-  expect_rejected("roi: {tote: {corners: [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]]}}", "roi.tote: tote: the corners are not a rectangle");
-  expect_rejected("roi: {tote: {corners: [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], height_m: -1}}", "tote height must be in");
+  expect_rejected("roi: {tote: {corners: [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]]}}", "roi.tote: the corners are not a rectangle");
+  expect_rejected("roi: {tote: {corners: [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], height_m: -1}}", "roi.tote: tote height_m must be in (0, 10], got -1");
   expect_rejected("roi: {tote: {corners: [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], inset_m: 0.6}}", "leaves nothing");
 }
 
