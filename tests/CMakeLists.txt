@@ -16,7 +16,7 @@ binpick_add_test(core_tests
   SOURCES core/camera_test.cpp core/roi_test.cpp core/sampling_test.cpp
           core/background_test.cpp core/filtering_test.cpp core/clustering_test.cpp
           core/axis_test.cpp core/gdi_test.cpp core/planner_test.cpp
-          core/baselines_test.cpp core/visualize_test.cpp
+          core/baselines_test.cpp core/visualize_test.cpp core/task_space_test.cpp
   LIBS binpick::core binpick::synthetic)
 
 binpick_add_test(synthetic_tests
@@ -32,6 +32,11 @@ binpick_add_test(sim_tests
   SOURCES sim/renderer_test.cpp sim/cell_test.cpp sim/arm_test.cpp sim/settle_test.cpp sim/trial_test.cpp
           sim/sleep_test.cpp sim/oracle_test.cpp
   LIBS binpick::sim binpick::experiments binpick::driver opencv_imgproc)
+
+# 20 settled bin scenes seen by the tilted camera, planned three ways.
+binpick_add_test(tilted_tote_tests
+  SOURCES sim/tilted_tote_test.cpp
+  LIBS binpick::sim)
 
 binpick_add_test(bench_tests
   SOURCES bench/sweep_test.cpp bench/charts_test.cpp

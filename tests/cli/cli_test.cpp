@@ -301,6 +301,66 @@ TEST_F(Cli, RenderedCellsPlanToGraspsOnObjects) {
   }
 }
 
+// The README's worked example: the bin seen at 40 deg, planned on with the
+// tote's inner floor as the task-space (the plan.yaml render writes for the
+// tilted camera) and with the same box given by its corners (roi.box).
+TEST_F(Cli, ATiltedFramePlansInsideTheToteWithAWorldTaskSpace) {
+  const std::string d = path("tilted");
+  const Outcome r = run("render --scene bin --camera kinect_tilted --seed 3 --out " + d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(slurp(d + "/plan.yaml").find("tote:"), std::string::npos);
+  EXPECT_NE(slurp(d + "/camera.yaml").find("X_world_camera"), std::string::npos);
+  const std::string frame = "plan --depth " + d + "/depth.png --intrinsics " + d + "/camera.yaml ";
+  std::ofstream(d + "/box.yaml") << "roi:\n  box: {min: [0.26, -0.29, -0.0295], max: [0.64, 0.29, 0.3005]}\n";
+  for (const char* config : {"plan.yaml", "box.yaml"}) {
+    const Outcome p = run(frame + "--config " + d + "/" + config + " --out " + d + "/plan_" + config);
+    ASSERT_EQ(p.code, 0) << p.err;
+    EXPECT_NE(p.err.find("pixels inside"), std::string::npos) << p.err;
+    const auto json = nlohmann::json::parse(slurp(d + "/plan_" + config + "/grasps.json"));
+    ASSERT_EQ(json["grasps"].size(), 5u) << config;
+    EXPECT_EQ(json["roi"]["world_box"]["form"], std::string(config) == "plan.yaml" ? "tote" : "box");
+    EXPECT_NEAR(json["roi"]["world_box"]["half_size_m"][0].get<double>(), 0.19, 1e-9);
+    for (const auto& g : json["grasps"]) {
+      const auto& c = g["centre_world_m"];
+      // On an object inside the inner faces: none on a wall or rim.
+      EXPECT_GT(c[0].get<double>(), 0.26) << config;
+      EXPECT_LT(c[0].get<double>(), 0.64) << config;
+      EXPECT_LT(std::abs(c[1].get<double>()), 0.29) << config;
+      EXPECT_GT(c[2].get<double>(), 0.015) << config;
+    }
+  }
+  const auto tote = nlohmann::json::parse(slurp(d + "/plan_plan.yaml/grasps.json"));
+  const auto box = nlohmann::json::parse(slurp(d + "/plan_box.yaml/grasps.json"));
+  EXPECT_EQ(tote["grasps"], box["grasps"]);
+  // With a mask as well, the region is where both are: here the image's
+  // left half; a mask of another size is refused.
+  cv::Mat1b left(480, 640, uchar{0});
+  left.colRange(0, 320).setTo(255);
+  cv::imwrite(d + "/left.png", left);
+  cv::imwrite(d + "/small.png", cv::Mat1b(240, 320, uchar{255}));
+  const Outcome m = run(frame + "--config " + d + "/plan.yaml --mask " + d + "/left.png --out " + d + "/plan_left");
+  ASSERT_EQ(m.code, 0) << m.err;
+  for (const auto& g : nlohmann::json::parse(slurp(d + "/plan_left/grasps.json"))["grasps"]) {
+    EXPECT_LT(g["centre_px"][0].get<double>(), 320.0);
+  }
+  const Outcome s = run(frame + "--config " + d + "/plan.yaml --mask " + d + "/small.png --out " + d + "/plan_small");
+  EXPECT_EQ(s.code, 2);
+  EXPECT_NE(s.err.find("small.png"), std::string::npos) << s.err;
+  EXPECT_NE(s.err.find("320 x 240"), std::string::npos) << s.err;
+  // Without it, the whole image: grasps on the tote's walls and its stand.
+  const Outcome w = run(frame + "--out " + d + "/plan_whole");
+  ASSERT_EQ(w.code, 0) << w.err;
+  int outside = 0;
+  const auto whole = nlohmann::json::parse(slurp(d + "/plan_whole/grasps.json"));
+  for (const auto& g : whole["grasps"]) {
+    const auto& c = g["centre_world_m"];
+    if (!(c[0].get<double>() > 0.26 && c[0].get<double>() < 0.64 && std::abs(c[1].get<double>()) < 0.29 &&
+          c[2].get<double>() > -0.005))
+      ++outside;
+  }
+  EXPECT_GE(outside, 2);
+}
+
 TEST_F(Cli, RenderSameSeedSameBytes) {
   ASSERT_EQ(run("render --scene table --seed 5 --out " + path("a")).code, 0);
   ASSERT_EQ(run("render --scene table --seed 5 --out " + path("b")).code, 0);
