@@ -1,5 +1,6 @@
 #include "binpick/core/task_space.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
