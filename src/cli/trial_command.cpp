@@ -415,18 +415,21 @@ int execute(const bench::Sweep& sweep, const std::string& dir, bool fresh, const
                sweep.experiments.size(), all.size(),
                shard.whole() ? std::string() : fmt::format(", {} in shard {}/{}", owned, shard.index, shard.count),
                owned - jobs.size(), jobs.size(), threads, dir);
-  trial::Progress progress(bench::expected_attempts(jobs), who, stderr, -1, spdlog::get_level() > spdlog::level::info);
 
   // The video of the sweep's first run (trial --video FILE; reproduce's
-  // DIR/first_run.mp4 unless --no-video), when that run runs now.
+  // DIR/first_run.mp4 unless --no-video, when the folder has none yet): that
+  // run once more, in a run of its own beside the others, recorded and then
+  // dropped, so that drawing the frames stays out of the records' timings
+  // (the same seeds give the same attempts).
   std::unique_ptr<VideoRecorder> video;
   if (fresh) {  // not an earlier batch's video on this one's page
     std::error_code ec;
     fs::remove(fs::path(dir) / "first_run.mp4", ec);
   }
-  const std::string video_path = !o.video.empty() ? o.video : o.first_run_video ? dir + "/first_run.mp4" : "";
-  const std::string video_run = all.empty() ? "" : bench::run_id(all.front());
-  if (!video_path.empty() && !jobs.empty() && bench::run_id(jobs.front()) == video_run) {
+  const std::string video_path = !o.video.empty()                                                 ? o.video
+                                 : o.first_run_video && !fs::exists(fs::path(dir) / "first_run.mp4") ? dir + "/first_run.mp4"
+                                                                                                   : "";
+  if (!video_path.empty() && shard.whole() && !sweep.experiments.empty()) {
     try {
       video = std::make_unique<VideoRecorder>(video_path);
     } catch (const io::InputError& e) {
@@ -434,6 +437,10 @@ int execute(const bench::Sweep& sweep, const std::string& dir, bool fresh, const
       spdlog::warn("{}: no video of the first run: {}", who, e.what());
     }
   }
+  std::vector<bench::RunJob> batch;
+  if (video) batch.push_back(all.front());  // first, so that its thread starts on it at once
+  batch.insert(batch.end(), jobs.begin(), jobs.end());
+  const auto is_video_run = [&](const bench::RunJob& job) { return video && &job == &batch.front(); };
   std::set<std::string> isolation;
   for (const auto& e : sweep.isolation) isolation.insert(e.name);
   const auto picture = [&](const std::string& name, const cv::Mat& image) {
@@ -441,10 +448,15 @@ int execute(const bench::Sweep& sweep, const std::string& dir, bool fresh, const
     one.add(name, io::encode_png(image));
     one.commit(dir);
   };
+  trial::Progress progress(bench::expected_attempts(batch), who, stderr, -1, spdlog::get_level() > spdlog::level::info);
   bench::RunnerOptions ro;
   ro.threads = threads;
   ro.progress = &progress;
   ro.on_cell = [&](const bench::RunJob& job, sim::TrialCell& cell) {
+    if (is_video_run(job)) {
+      video->attach(cell);
+      return;
+    }
     if (job.repeat != 0 || job.planner != job.experiment->planners.front()) return;
     if (isolation.count(job.experiment->name)) return;  // no pictures of each object
     cv::Mat3b scene = cell.render_rgb("overview");
@@ -454,16 +466,17 @@ int execute(const bench::Sweep& sweep, const std::string& dir, bool fresh, const
     cv::putText(both, job.experiment->name + ": the scene before the first attempt", {12, 28},
                 cv::FONT_HERSHEY_SIMPLEX, 0.7, {255, 255, 255}, 2, cv::LINE_AA);
     picture("pictures/" + job.experiment->name + "__scene.png", both);
-    if (video && bench::run_id(job) == video_run) video->attach(cell);
   };
   ro.on_first_plan = [&](const bench::RunJob& job, const trial::DepthFrame& frame, const PlanResult& result) {
-    if (job.planner.oracle || job.planner.true_segmentation) return;  // no stages 1-4 to draw
+    if (job.planner.oracle || job.planner.true_segmentation || is_video_run(job)) return;  // no stages 1-4 to draw
     if (isolation.count(job.experiment->name)) return;
     const PlanConfig config = job.planner.configure(job.experiment->plan);
     picture(picture_name(job), draw_stages(config, PlanInput{frame.depth, frame.camera, frame.roi}, result).overview);
   };
-  ro.on_record = [&](const bench::RunJob&, const trial::RunRecord& run) { bench::write_run(dir, run); };
-  bench::run_jobs(jobs, catalog, ro);
+  ro.on_record = [&](const bench::RunJob& job, const trial::RunRecord& run) {
+    if (!is_video_run(job)) bench::write_run(dir, run);
+  };
+  bench::run_jobs(batch, catalog, ro);
   progress.finish();
   if (video && video->finish())
     spdlog::info("wrote {} ({} frames, {}{})", video->path(), video->frames(), video->codec(),
