@@ -83,6 +83,10 @@ json Sweep::to_json() const {
 json Sweep::configuration() const {
   json c = to_json();
   for (const char* key : {"binpick_sweep", "version", "git_commit", "command", "runs"}) c.erase(key);
+  // Where each experiment file was read is provenance too: the same plan
+  // from another checkout is the same configuration.
+  for (const char* list : {"experiments", "isolation"})
+    for (auto& e : c[list]) e.erase("source");
   return c;
 }
 
@@ -218,29 +222,34 @@ void write_run(const std::string& dir, const trial::RunRecord& run) {
 }
 
 Collected collect_runs(const Sweep& sweep, const std::vector<std::string>& dirs, bool mixed) {
-  const json plan = sweep.to_json();
   Collected c;
   c.plan = sweep;
-  // With `mixed`, each distinct plan once, with the folders that hold it.
+  // Each distinct plan (configuration and binary) once, with the folders
+  // that hold it: more than one only with `mixed`.
   std::vector<std::pair<json, std::vector<std::string>>> plans;
   std::map<std::string, std::pair<trial::RunRecord, std::string>> found;  // id -> record, its folder
   for (const std::string& dir : dirs) {
     const Sweep other = open_sweep(dir);
-    const json other_plan = other.to_json();
-    if (other_plan != plan && !mixed) {
-      const std::string a = trial::configuration_id(sweep.configuration()),
-                        b = trial::configuration_id(other.configuration());
+    // The same configuration from the same binary merges (the command and
+    // the experiment files' folder may differ: shards started on other
+    // machines); anything else only with `mixed`.
+    const std::string a = trial::configuration_id(sweep.configuration()),
+                      b = trial::configuration_id(other.configuration());
+    if ((a != b || other.version != sweep.version || other.git_commit != sweep.git_commit) && !mixed) {
       throw io::InputError((fs::path(dir) / "sweep.json").string(),
                            "another sweep than " + (fs::path(dirs.front()) / "sweep.json").string() + " (" +
                                (a != b ? "configuration " + b + ", not " + a
                                        : "the same configuration from binpick " + other.version + " commit " +
-                                             other.git_commit + ", command " + other.command) +
+                                             other.git_commit + ", not " + sweep.version + " commit " +
+                                             sweep.git_commit) +
                                "): shards merge only with the shards of the same plan; binpick report --mixed "
                                "merges them anyway, naming every configuration");
     }
-    auto same = std::find_if(plans.begin(), plans.end(), [&](const auto& p) { return p.first == other_plan; });
+    const json key = {{"configuration", other.configuration()}, {"version", other.version},
+                      {"git_commit", other.git_commit}};
+    auto same = std::find_if(plans.begin(), plans.end(), [&](const auto& p) { return p.first == key; });
     if (same == plans.end()) {
-      plans.push_back({other_plan, {dir}});
+      plans.push_back({key, {dir}});
       const auto has = [](const std::vector<Experiment>& list, const std::string& name) {
         return std::any_of(list.begin(), list.end(), [&](const Experiment& e) { return e.name == name; });
       };
@@ -269,15 +278,12 @@ Collected collect_runs(const Sweep& sweep, const std::vector<std::string>& dirs,
     c.configuration = c.plan.configuration();
   } else {
     json merged = json::array();
-    for (const auto& [p, folders] : plans) {
-      const Sweep s = sweep_from_json(p, folders.front());
+    for (const auto& [key, folders] : plans)
       merged.push_back({{"folders", folders},
-                        {"version", s.version},
-                        {"git_commit", s.git_commit},
-                        {"command", s.command},
-                        {"configuration_id", trial::configuration_id(s.configuration())},
-                        {"configuration", s.configuration()}});
-    }
+                        {"version", key["version"]},
+                        {"git_commit", key["git_commit"]},
+                        {"configuration_id", trial::configuration_id(key["configuration"])},
+                        {"configuration", key["configuration"]}});
     c.configuration = {{"merged", merged}};
   }
   for (const RunJob& job : c.plan.jobs()) {

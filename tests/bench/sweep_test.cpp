@@ -255,6 +255,29 @@ TEST_F(SweepDir, FoldersOfAnotherPlanOrOtherResultsDoNotMerge) {
   EXPECT_THROW(bench::collect_runs(sweep_, {dir("a"), dir("b")}), io::InputError);
 }
 
+TEST_F(SweepDir, ShardsStartedElsewhereMergeAnotherBinaryDoesNot) {
+  // Another command line and another checkout's experiment files: the same configuration.
+  bench::Sweep elsewhere = sweep_;
+  elsewhere.command = "binpick sweep --experiment /opt/binpick/table3_separated_red_8.yaml --shard 1/2";
+  elsewhere.experiments[0].source = "/opt/binpick/scenes/experiments/table3_separated_red_8.yaml";
+  EXPECT_EQ(trial::configuration_id(elsewhere.configuration()), trial::configuration_id(sweep_.configuration()));
+  bench::start_sweep(dir("a"), sweep_);
+  bench::start_sweep(dir("b"), elsewhere);
+  const bench::Collected c = bench::collect_runs(sweep_, {dir("a"), dir("b")});
+  EXPECT_FALSE(c.configuration.contains("merged"));
+  EXPECT_EQ(c.configuration, sweep_.configuration());
+  // Another commit: refused, saying so.
+  bench::Sweep other_binary = sweep_;
+  other_binary.git_commit = "0123456789ab";
+  bench::start_sweep(dir("b"), other_binary);
+  try {
+    bench::collect_runs(sweep_, {dir("a"), dir("b")});
+    ADD_FAILURE() << "another binary's runs merged";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("commit 0123456789ab"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(SweepDir, MixedMergesOtherConfigurationsNamingEach) {
   bench::Sweep other = sweep_;
   other.experiments[0].name = "other";

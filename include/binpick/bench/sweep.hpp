@@ -37,7 +37,8 @@ struct Sweep {
   std::vector<RunJob> jobs() const;
   nlohmann::json to_json() const;
   /// What decides the results: the experiments, isolation, pool and
-  /// catalogue (to_json() less the binary, commit and command).
+  /// catalogue (to_json() less the binary, commit and command, and the
+  /// experiment files' paths).
   nlohmann::json configuration() const;
 };
 /// Throws io::InputError naming `where`.
@@ -80,7 +81,7 @@ void write_run(const std::string& dir, const trial::RunRecord& run);
 
 /// The runs of `sweep` found in `dirs`, in the sweep's order, and the IDs of
 /// those missing. Throws io::InputError where a folder holds another sweep
-/// (another configuration, binary or command), or two folders hold
+/// (another configuration or binary; the command may differ), or two folders hold
 /// different records of one run. `mixed`: merge other sweeps' folders
 /// anyway: the plan is then the union of their experiments (the first
 /// folder's where two share a name) and the configuration names each.
