@@ -110,6 +110,12 @@ std::string results_page(const Sweep& sweep, const io::OutputSet& files, const s
 
   std::vector<std::pair<std::string, std::string>> sections;  // id, heading
   std::string body;
+  // A Markdown file of the report as a section of its own, where it is one.
+  const auto markdown = [&](const std::string& id, const std::string& heading, const std::string& file) {
+    if (!has(file)) return;
+    sections.push_back({id, heading});
+    body += markdown_section(id, text_of(files, file));
+  };
   // What people look at first: the plots (in the report's order, PNG
   // shown, SVG linked) and the video, then the tables.
   std::string plots;
@@ -138,14 +144,8 @@ std::string results_page(const Sweep& sweep, const io::OutputSet& files, const s
     body += "</section>\n";
   }
 
-  if (has("tables.md")) {
-    sections.push_back({"tables", "Tables"});
-    body += markdown_section("tables", text_of(files, "tables.md"));
-  }
-  if (has("objects.md")) {
-    sections.push_back({"objects", "Objects alone"});
-    body += markdown_section("objects", text_of(files, "objects.md"));
-  }
+  markdown("tables", "Tables", "tables.md");
+  markdown("objects", "Objects alone", "objects.md");
 
   // Each experiment's pictures: the scene, then each planner's first plan.
   std::string pictures;
@@ -174,14 +174,8 @@ std::string results_page(const Sweep& sweep, const io::OutputSet& files, const s
     body += "<section id=\"pictures\" class=\"pictures\">\n<h2>Scenes and stages</h2>\n" + pictures + "</section>\n";
   }
 
-  if (has("gap.md")) {
-    sections.push_back({"gap", "The gap"});
-    body += markdown_section("gap", text_of(files, "gap.md"));
-  }
-  if (has("sweep.md")) {
-    sections.push_back({"sweep", "Every experiment"});
-    body += markdown_section("sweep", text_of(files, "sweep.md"));
-  }
+  markdown("gap", "The gap", "gap.md");
+  markdown("sweep", "Every experiment", "sweep.md");
 
   // The logs and the plan, linked.
   const std::vector<std::pair<std::string, std::string>> logs = {

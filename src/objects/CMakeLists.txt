@@ -3,6 +3,8 @@
 # importing a user's mesh (assimp reads it, HACD decomposes it).
 find_package(yaml-cpp REQUIRED)
 find_package(assimp REQUIRED)
+# The imported mesh's SHA-256 (its provenance in the catalogue): OpenSSL's libcrypto.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 # HACD comes with Debian's libbullet-extras-dev, without a CMake package.
 find_path(HACD_INCLUDE_DIR hacdHACD.h PATH_SUFFIXES bullet/HACD REQUIRED)
 find_library(HACD_LIBRARY NAMES HACD REQUIRED)
@@ -21,4 +23,4 @@ target_include_directories(binpick_objects PUBLIC
 target_include_directories(binpick_objects SYSTEM PRIVATE ${HACD_INCLUDE_DIR})
 target_link_libraries(binpick_objects
   PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp assimp::assimp ${HACD_LIBRARY} binpick_warnings)
+  PRIVATE yaml-cpp assimp::assimp ${HACD_LIBRARY} OpenSSL::Crypto binpick_warnings)
