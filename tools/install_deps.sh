@@ -25,7 +25,7 @@ packages=(
   # The results' plots: PLplot in-process, its SVG driver and its cairo one
   # (PNG drawn into memory).
   libplplot-dev plplot-driver-cairo
-  # The SHA-256 that names a results folder's configuration (OpenSSL's libcrypto).
+  # SHA-256 (OpenSSL's libcrypto): a results folder's configuration id, an imported mesh's hash.
   libssl-dev
   # The results page (index.html): Markdown tables to HTML with cmark-gfm.
   libcmark-gfm-dev libcmark-gfm-extensions-dev
