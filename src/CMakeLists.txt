@@ -48,7 +48,7 @@ add_subdirectory(trial)
 find_package(mujoco 2.2 REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)  # libOSMesa itself is opened at run time
 add_library(binpick_sim sim/cell.cpp sim/renderer_osmesa.cpp sim/arm.cpp sim/scene_builder.cpp sim/settle.cpp
-  sim/trial_cell.cpp sim/scene_generation.cpp sim/sleep.cpp sim/oracle.cpp sim/true_segmentation.cpp)
+  sim/trial_cell.cpp sim/scene_generation.cpp sim/sleep.cpp sim/box_prefilter.cpp sim/oracle.cpp sim/true_segmentation.cpp)
 add_library(binpick::sim ALIAS binpick_sim)
 target_include_directories(binpick_sim PRIVATE ${OSMESA_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(binpick_sim PRIVATE BINPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -30,7 +30,7 @@ binpick_add_test(io_tests
 
 binpick_add_test(sim_tests
   SOURCES sim/renderer_test.cpp sim/cell_test.cpp sim/arm_test.cpp sim/settle_test.cpp sim/trial_test.cpp
-          sim/sleep_test.cpp sim/oracle_test.cpp
+          sim/sleep_test.cpp sim/oracle_test.cpp sim/box_prefilter_test.cpp
   LIBS binpick::sim binpick::experiments binpick::driver opencv_imgproc)
 
 # 20 settled bin scenes seen by the tilted camera, planned three ways.

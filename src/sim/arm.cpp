@@ -120,6 +120,7 @@ std::optional<robot::Joints> SimArm::solve(const Eigen::Isometry3d& X_world_tcp)
 void SimArm::step() {
   // The UR controller compensates gravity and Coriolis forces; so does this.
   for (int i = 0; i < robot::kNumJoints; ++i) d_->qfrc_applied[joint_dof_[i]] = d_->qfrc_bias[joint_dof_[i]];
+  const BoxPrefilter::Scope scope(prefilter_);
   if (sleep_) {
     sleep_->step(d_);
   } else {

@@ -78,6 +78,8 @@ TrialCell::TrialCell(const SceneSpec& spec, const TrialCellConfig& config, Model
                                   robot::ArmModel::from_urdf_file(data_dir() + "/models/ur5/ur5.urdf"));
   renderer_ = make_renderer(RenderBackend::kOsmesa, kWidth, kHeight);
   camera_ = camera_id(m, "kinect");
+  prefilter_ = std::make_unique<BoxPrefilter>(m);
+  arm_->set_prefilter(prefilter_.get());
 
   for (const auto& name : arm_->arm().joint_names()) arm_dofs_.push_back(model_->jnt_dofadr[find(m, mjOBJ_JOINT, name.c_str())]);
 

@@ -12,6 +12,7 @@
 
 #include "binpick/robot/kinematics.hpp"
 #include "binpick/robot/ur_ik.hpp"
+#include "binpick/sim/box_prefilter.hpp"
 #include "binpick/sim/sleep.hpp"
 
 namespace binpick::sim {
@@ -81,6 +82,9 @@ class SimArm {
   /// Steps through `sleep` (objects at rest leave the physics) instead of
   /// mj_step; nullptr: plain mj_step. Not owned.
   void set_sleep(Sleep* sleep) { sleep_ = sleep; }
+  /// Steps with `filter` in front of MuJoCo's convex collision tests (the
+  /// same contacts, fewer tests); nullptr: none. Not owned.
+  void set_prefilter(const BoxPrefilter* filter) { prefilter_ = filter; }
 
   const robot::ArmModel& arm() const { return arm_; }
 
@@ -88,6 +92,7 @@ class SimArm {
   mjModel* m_;
   mjData* d_;
   Sleep* sleep_ = nullptr;
+  const BoxPrefilter* prefilter_ = nullptr;
   robot::ArmModel arm_;
   robot::UrDh dh_;
   int joint_qpos_[robot::kNumJoints];

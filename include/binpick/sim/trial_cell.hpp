@@ -101,6 +101,8 @@ class TrialCell final : public trial::DepthSource,
   void copy_state_from(const TrialCell& other);
   /// The sleeping objects; nullptr when sleep is off.
   const Sleep* sleep() const { return sleep_.get(); }
+  /// The box test in front of MuJoCo's convex collision tests (BoxPrefilter).
+  const BoxPrefilter& prefilter() const { return *prefilter_; }
   /// Called after every physics step (e.g. a video recorder); empty: none.
   void set_step_hook(std::function<void()> hook) { step_hook_ = std::move(hook); }
   /// Objects that have left the cell (out of play, see kOutOfPlay*): each is
@@ -206,6 +208,7 @@ class TrialCell final : public trial::DepthSource,
   DataPtr view_;  ///< data_'s pose for pictures and depth frames (see view())
   std::unique_ptr<SimArm> arm_;
   std::unique_ptr<Sleep> sleep_;
+  std::unique_ptr<BoxPrefilter> prefilter_;
   std::unique_ptr<Renderer> renderer_;
   int camera_ = -1;
   CameraModel camera_model_;
