@@ -12,6 +12,7 @@ add_library(binpick_core
   core/clustering.cpp
   core/axis.cpp
   core/gdi.cpp
+  core/gdi_plus.cpp
   core/grasp.cpp
   core/baselines.cpp
   core/planner.cpp

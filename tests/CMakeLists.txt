@@ -15,7 +15,7 @@ endfunction()
 binpick_add_test(core_tests
   SOURCES core/camera_test.cpp core/roi_test.cpp core/sampling_test.cpp
           core/background_test.cpp core/filtering_test.cpp core/clustering_test.cpp
-          core/axis_test.cpp core/gdi_test.cpp core/planner_test.cpp
+          core/axis_test.cpp core/gdi_test.cpp core/gdi_plus_test.cpp core/planner_test.cpp
           core/baselines_test.cpp core/visualize_test.cpp core/task_space_test.cpp
   LIBS binpick::core binpick::synthetic)
 

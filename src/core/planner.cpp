@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -19,14 +20,17 @@ const char* to_string(PlannerKind kind) {
     case PlannerKind::kCentroid: return "centroid";
     case PlannerKind::kMinEigenAxis: return "min_eigen_axis";
     case PlannerKind::kHighestPoint: return "highest_point";
+    case PlannerKind::kGdiPlus: return "gdi_plus";
   }
   return "?";
 }
 
 std::vector<PlannerKind> all_planners() {
   return {PlannerKind::kRandom, PlannerKind::kCentroid, PlannerKind::kMinEigenAxis,
-          PlannerKind::kHighestPoint, PlannerKind::kGdi};
+          PlannerKind::kHighestPoint, PlannerKind::kGdi, PlannerKind::kGdiPlus};
 }
+
+bool uses_stages(PlannerKind kind) { return kind == PlannerKind::kGdi || kind == PlannerKind::kGdiPlus; }
 
 std::optional<PlannerKind> planner_from_string(const std::string& name) {
   for (PlannerKind kind : all_planners()) {
@@ -52,6 +56,7 @@ void PlanConfig::validate() const {
   filter.validate();
   kmeans.validate();
   gdi.validate();
+  gdi_plus.validate();
   detail::check_int_range("top_n", top_n, 1, 100);
   detail::check_int_range("min_region_area_px", min_region_area_px, 1, 1000000);
 }
@@ -109,20 +114,33 @@ void rank_into(const PlanConfig& config, const PlanInput& input, std::vector<Ran
 // Stage 5: the GDI of each cluster's rectangle, closing across the axis. A
 // rectangle whose palm is not above the background (a centroid that fell
 // between two objects) is rejected like a level-1 pose, and so is one whose
-// opening l_v is wider at the palm depth than the gripper opens.
+// opening l_v is wider at the palm depth than the gripper opens. GDI+
+// instead: the better of the cluster's two closing lines by the metric
+// gripper (gdi_plus.hpp), rejected where it has none.
 void rank_proposals(const PlanConfig& config, const PlanInput& input, const std::vector<ClusterProposal>& proposals,
                     PlanResult& result) {
   StageData& st = result.stages;
   StageCounts& counts = result.counts;
   const Intrinsics& K = input.camera.intrinsics;
+  const bool plus = config.planner == PlannerKind::kGdiPlus;
+  std::map<std::string, int> plus_rejects;  // GDI+: why, for the reason text
   std::vector<Ranked> ranked;
   for (std::size_t i = 0; i < proposals.size(); ++i) {
     const ClusterProposal& p = proposals[i];
-    GdiEvaluation e = evaluate_gdi(config.gdi, config.gripper, K, input.depth, p.centre, p.phi_rad + M_PI_2);
+    GdiEvaluation e;
+    if (plus) {
+      const double height = st.background.depth_at(p.centre.x, p.centre.y) - palm_depth(input.depth, p.centre);
+      const GdiPlusEvaluation best =
+          evaluate_gdi_plus_best(config.gdi_plus, config.gripper, K, input.depth, p.centre, p.phi_rad, height);
+      if (!best.valid()) ++plus_rejects[to_string(best.reject)];
+      e = best.as_gdi();
+    } else {
+      e = evaluate_gdi(config.gdi, config.gripper, K, input.depth, p.centre, p.phi_rad + M_PI_2);
+    }
     const bool above = e.valid && st.background.depth_at(p.centre.x, p.centre.y) - e.z_centre_m >
                                       config.filter.depth_margin_m;
-    const bool fits = e.valid && pixels_to_metres(K, config.gripper.opening_px, e.z_centre_m) <=
-                                     config.gripper.max_opening_m;
+    const bool fits = e.valid && (plus || pixels_to_metres(K, config.gripper.opening_px, e.z_centre_m) <=
+                                              config.gripper.max_opening_m);
     st.candidates.push_back(e);
     ++counts.candidates;
     if (!above || !fits) {
@@ -132,18 +150,26 @@ void rank_proposals(const PlanConfig& config, const PlanInput& input, const std:
     ranked.push_back({e, e.score, p.support, static_cast<int>(i)});
   }
   rank_into(config, input, std::move(ranked), result);
-  const std::string summary = counts.sampled > 0 ? count_summary(counts)
-                                                 : std::to_string(counts.candidates) + " proposed, " +
-                                                       std::to_string(counts.rejected_candidates) + " rejected";
+  std::string summary = counts.sampled > 0 ? count_summary(counts)
+                                           : std::to_string(counts.candidates) + " proposed, " +
+                                                 std::to_string(counts.rejected_candidates) + " rejected";
+  if (!plus_rejects.empty()) {
+    std::string why;
+    for (const auto& [text, n] : plus_rejects) why += (why.empty() ? "" : ", ") + std::to_string(n) + " " + text;
+    summary += " (" + why + ")";
+  }
   if (result.grasps.empty()) {
     result.status = PlanStatus::kEverythingFiltered;
-    result.reason = "every cluster rectangle was rejected (no valid depth, not above the background, or wider than the gripper opens): " +
+    result.reason = "every cluster rectangle was rejected (no valid depth, not above the background, or wider than the "
+                    "gripper opens" + std::string(plus ? ", or no room for the fingers" : "") +
+                    "): " +
                     summary;
     return;
   }
   result.status = PlanStatus::kOk;
   std::ostringstream s;
-  s << result.grasps.size() << " grasps, best " << to_string(config.gdi.score) << " "
+  s << result.grasps.size() << " grasps, best "
+    << (plus ? "gdi_plus" : to_string(config.gdi.score)) << " "
     << result.grasps.front().score << ": " << summary;
   result.reason = s.str();
 }
@@ -271,7 +297,7 @@ bool prepare(const PlanConfig& config, const PlanInput& input, std::uint64_t see
 PlanResult plan(const PlanConfig& config, const PlanInput& input, std::uint64_t seed) {
   PlanResult result;
   if (!prepare(config, input, seed, result)) return result;
-  if (config.planner == PlannerKind::kGdi) {
+  if (uses_stages(config.planner)) {
     plan_gdi(config, input, seed, result);
   } else {
     plan_baseline(config, input, seed, result);

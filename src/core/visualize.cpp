@@ -216,7 +216,7 @@ StagePictures draw_stages(const PlanConfig& config, const PlanInput& input, cons
 
   add("0_depth", "depth (near = warm)", base_image(depth_colour, v, 1.0));
 
-  if (config.planner == PlannerKind::kGdi) {
+  if (uses_stages(config.planner)) {
     // Stage 1: the samples, thin, so that their density shows.
     cv::Mat3b s1 = base_image(depth_colour, v);
     const std::size_t drawn1 = std::min(st.samples.size(), kMaxDrawnLines / 2);
@@ -278,12 +278,12 @@ StagePictures draw_stages(const PlanConfig& config, const PlanInput& input, cons
     cv::Mat3b s5 = base_image(depth_colour, v);
     for (const GdiEvaluation& e : st.candidates) draw_rect(s5, v, e.rect, kGrey, 1);
     draw_ranked(s5, v, result);
-    std::string title = "5 GDI (" + std::string(to_string(config.gdi.score)) + ")";
-    if (!result.grasps.empty()) {
-      title += ": rank 1 = " + fixed(result.grasps.front().score,
-                                     config.gdi.score == GdiScore::kMaxDeviation ? 3 : 2) +
-               (config.gdi.score == GdiScore::kMaxDeviation ? " m" : "");
-    }
+    const bool plus = config.planner == PlannerKind::kGdiPlus;
+    const bool metres = !plus && config.gdi.score == GdiScore::kMaxDeviation;
+    std::string title = plus ? "5 GDI+ (the metric gripper's margins)"
+                             : "5 GDI (" + std::string(to_string(config.gdi.score)) + ")";
+    if (!result.grasps.empty())
+      title += ": rank 1 = " + fixed(result.grasps.front().score, metres ? 3 : 2) + (metres ? " m" : "");
     add("5_gdi", title, s5);
   } else {
     cv::Mat3b region = base_image(depth_colour, v);

@@ -130,6 +130,16 @@ std::vector<Field> fields(PlanConfig& c) {
       int_field("gdi.samples_along", &c.gdi.samples_along),
       int_field("gdi.samples_across", &c.gdi.samples_across),
       real_field("gdi.insertion_depth_m", &c.gdi.insertion_depth_m),
+      real_field("gdi_plus.finger_thickness_m", &c.gdi_plus.finger_thickness_m),
+      real_field("gdi_plus.opening_margin_m", &c.gdi_plus.opening_margin_m),
+      real_field("gdi_plus.min_insertion_m", &c.gdi_plus.min_insertion_m),
+      real_field("gdi_plus.insertion_depth_m", &c.gdi_plus.insertion_depth_m),
+      real_field("gdi_plus.side_clearance_m", &c.gdi_plus.side_clearance_m),
+      real_field("gdi_plus.edge_slack_m", &c.gdi_plus.edge_slack_m),
+      real_field("gdi_plus.floor_noise_m", &c.gdi_plus.floor_noise_m),
+      real_field("gdi_plus.palm_length_m", &c.gdi_plus.palm_length_m),
+      real_field("gdi_plus.palm_width_m", &c.gdi_plus.palm_width_m),
+      real_field("gdi_plus.palm_height_m", &c.gdi_plus.palm_height_m),
   };
 }
 

@@ -9,7 +9,9 @@ PlanConfig Method::configure(PlanConfig plan) const {
 }
 
 AttemptConfig Method::configure(AttemptConfig attempt) const {
-  if (oracle) attempt.open_fully = false;
+  // The oracle and GDI+ plan the opening (the object's width as each sees
+  // it): the gripper opens to it and the margin, not to its full stroke.
+  if (oracle || planner == PlannerKind::kGdiPlus) attempt.open_fully = false;
   return attempt;
 }
 
@@ -28,6 +30,9 @@ Method method_for(PlannerKind kind) {
     case PlannerKind::kMinEigenAxis: m.description = "the centroid, closing along the region's minor axis"; break;
     case PlannerKind::kHighestPoint: m.description = "the highest point, closing along its patch's minor axis"; break;
     case PlannerKind::kGdi: m.description = "GDI as the plan configuration reads equation 2"; break;
+    case PlannerKind::kGdiPlus:
+      m.description = "GDI+: stages 1-4, then the metric gripper's margins (finger depth, room beside the fingers)";
+      break;
   }
   return m;
 }

@@ -225,6 +225,34 @@ TEST(Plan, WorldFrameFollowsTheCameraPose) {
   EXPECT_NEAR(R.determinant(), 1.0, 1e-9);
 }
 
+// GDI+ on the same box: the fingers close across its 3 cm side at its
+// middle, the gripper opens to that width (not l_v), and the fingers go in
+// the wanted 15 mm; a cluster whose axis is wrong (across the box) closes the
+// right way still, both directions being tried.
+TEST(Plan, GdiPlusClosesAcrossTheBoxAtItsWidth) {
+  for (const double yaw_deg : {0.0, 30.0, 90.0, 135.0}) {
+    const double yaw = yaw_deg * M_PI / 180.0;
+    const PlanInput input = input_of(box_scene(yaw));
+    PlanConfig config;
+    config.planner = PlannerKind::kGdiPlus;
+    config.kmeans.clusters = 1;
+    const PlanResult r = plan(config, input, 0);
+    ASSERT_TRUE(r.ok()) << yaw_deg << " deg: " << r.reason;
+    const Grasp& g = r.grasps.front();
+    const Eigen::Vector3d minor(std::cos(yaw + M_PI_2), std::sin(yaw + M_PI_2), 0.0);
+    EXPECT_LT(deg(std::acos(std::min(1.0, std::abs(minor.dot(g.closing_world))))), 5.0) << yaw_deg << " deg";
+    EXPECT_LT(g.centre_world_m.head<2>().norm(), 0.01) << g.centre_world_m.transpose();
+    EXPECT_NEAR(g.opening_m, 0.03, 0.006) << yaw_deg << " deg";
+    EXPECT_NEAR(g.finger_depth_m, config.gdi_plus.insertion_depth_m, 1e-9);
+    EXPECT_DOUBLE_EQ(g.score, 1.0);
+    EXPECT_NE(r.reason.find("best gdi_plus"), std::string::npos) << r.reason;
+    const ClusterProposal wrong{r.stages.clustering.centroids[0], r.stages.axes[0].phi_rad + M_PI_2, 10};
+    const PlanResult turned = rank_clusters(config, input, {wrong}, 0);
+    ASSERT_TRUE(turned.ok()) << turned.reason;
+    EXPECT_GT(std::abs(turned.grasps.front().closing_world.dot(minor)), std::cos(5.0 * M_PI / 180.0));
+  }
+}
+
 TEST(Plan, EveryBaselinePlansBehindTheSameInterface) {
   const synth::Scene scene = synth::builtin_scene("separated");
   const cv::Mat1i labels = synth::render(scene).labels;

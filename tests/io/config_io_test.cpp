@@ -246,7 +246,12 @@ TEST(ConfigIo, JsonHasEveryFieldAndFeedsBack) {
   for (const char* key : {"samples_along", "samples_across", "insertion_depth_m"}) {
     EXPECT_TRUE(j["gdi"].contains(key)) << key;
   }
-  EXPECT_EQ(j.size(), 10u);  // planner, top_n, min_region_area_px and 7 sections
+  for (const char* key : {"finger_thickness_m", "opening_margin_m", "min_insertion_m", "insertion_depth_m",
+                          "side_clearance_m", "edge_slack_m", "floor_noise_m", "palm_length_m", "palm_width_m",
+                          "palm_height_m"}) {
+    EXPECT_TRUE(j["gdi_plus"].contains(key)) << key;
+  }
+  EXPECT_EQ(j.size(), 11u);  // planner, top_n, min_region_area_px and 8 sections
 
   // JSON is YAML: the output reads back as the same configuration.
   const PlanConfig back = parse_plan_config(j.dump(2), "config.json").config;

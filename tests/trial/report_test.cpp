@@ -582,8 +582,17 @@ TEST(IsolationMarkdown, CountsEachMethodPerEnvironmentAndNamesPoolObjectsBelowTa
 
 TEST(Methods, NamesReadingsAndStreams) {
   EXPECT_EQ(method_names(),
-            "random, centroid, min_eigen_axis, highest_point, gdi, gdi_max, gdi_share, gdi_share_noise_free, "
+            "random, centroid, min_eigen_axis, highest_point, gdi, gdi_plus, gdi_max, gdi_share, gdi_share_noise_free, "
             "gdi_share_true_segmentation, gdi_share_memory, oracle, oracle_memory");
+  // GDI+ plans the opening, as the oracle: the gripper opens to it, on its own stream.
+  const Method plus = *method_from_string("gdi_plus");
+  EXPECT_EQ(plus.planner, PlannerKind::kGdiPlus);
+  EXPECT_FALSE(plus.configure(AttemptConfig{}).open_fully);
+  EXPECT_TRUE(method_from_string("gdi_share")->configure(AttemptConfig{}).open_fully);
+  EXPECT_NE(plus.stream(), method_from_string("gdi")->stream());
+  EXPECT_NE(plus.stream(), method_from_string("oracle")->stream());
+  // Its margin is the attempt's: the fingers open where GDI+ measured them.
+  EXPECT_DOUBLE_EQ(PlanConfig{}.gdi_plus.opening_margin_m, AttemptConfig{}.opening_margin_m);
   EXPECT_FALSE(method_from_string("gdi_mean"));
   // The memory rows differ from their base rows by the memory only, on the same stream.
   const Method share_memory = *method_from_string("gdi_share_memory");

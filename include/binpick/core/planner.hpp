@@ -6,6 +6,7 @@
 //   3 k-means    on the surviving centres                    clustering.hpp
 //   4 axes       major axis per cluster                      axis.hpp
 //   5 GDI        rank the cluster rectangles                 gdi.hpp
+//     or GDI+    the metric gripper's margins instead        gdi_plus.hpp
 #pragma once
 
 #include <cstdint>
@@ -21,6 +22,7 @@
 #include "binpick/core/depth_image.hpp"
 #include "binpick/core/filtering.hpp"
 #include "binpick/core/gdi.hpp"
+#include "binpick/core/gdi_plus.hpp"
 #include "binpick/core/grasp.hpp"
 #include "binpick/core/gripper.hpp"
 #include "binpick/core/roi.hpp"
@@ -28,13 +30,15 @@
 
 namespace binpick {
 
-enum class PlannerKind { kGdi, kRandom, kCentroid, kMinEigenAxis, kHighestPoint };
-/// "gdi", "random", "centroid", "min_eigen_axis", "highest_point".
+enum class PlannerKind { kGdi, kRandom, kCentroid, kMinEigenAxis, kHighestPoint, kGdiPlus };
+/// "gdi", "random", "centroid", "min_eigen_axis", "highest_point", "gdi_plus".
 const char* to_string(PlannerKind kind);
 /// The kind named `name`; std::nullopt for an unknown name.
 std::optional<PlannerKind> planner_from_string(const std::string& name);
-/// Every planner, in Table III order (GDI last).
+/// Every planner, in Table III order (GDI, then GDI+, last).
 std::vector<PlannerKind> all_planners();
+/// GDI and GDI+: the paper's stages 1-4, then an index (the others are baselines).
+bool uses_stages(PlannerKind kind);
 
 /// Everything plan() needs to know, with the paper's values as defaults.
 struct PlanConfig {
@@ -46,6 +50,7 @@ struct PlanConfig {
   KMeansConfig kmeans;
   AxisConfig axis;
   GdiConfig gdi;
+  GdiPlusConfig gdi_plus;         ///< the planner gdi_plus's stage 5
   int top_n = 5;                  ///< grasps returned, [1, 100]; paper shows 5
   int min_region_area_px = 30;    ///< baselines: smallest object region [px], [1, 1e6]
   /// Throws std::invalid_argument naming the offending field (e.g.
@@ -113,8 +118,9 @@ struct ClusterProposal {
   int support = 0;      ///< ties in score: larger first (as a cluster's size)
 };
 
-/// Stage 5 alone on given clusters: each one's GDI rectangle, the same checks
-/// and ranking as plan()'s GDI (config.gdi, config.gripper, the background).
+/// Stage 5 alone on given clusters: each one's GDI rectangle (GDI+'s closing
+/// line for config.planner gdi_plus), the same checks and ranking as plan()'s
+/// (config.gdi or config.gdi_plus, config.gripper, the background).
 /// kNothingAboveBackground for no clusters. Throws as plan().
 PlanResult rank_clusters(const PlanConfig& config, const PlanInput& input, const std::vector<ClusterProposal>& clusters,
                          std::uint64_t seed);
