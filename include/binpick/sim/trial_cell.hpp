@@ -101,8 +101,6 @@ class TrialCell final : public trial::DepthSource,
   void copy_state_from(const TrialCell& other);
   /// The sleeping objects; nullptr when sleep is off.
   const Sleep* sleep() const { return sleep_.get(); }
-  /// The box test in front of MuJoCo's convex collision tests (BoxPrefilter).
-  const BoxPrefilter& prefilter() const { return *prefilter_; }
   /// Called after every physics step (e.g. a video recorder); empty: none.
   void set_step_hook(std::function<void()> hook) { step_hook_ = std::move(hook); }
   /// Objects that have left the cell (out of play, see kOutOfPlay*): each is
