@@ -127,9 +127,10 @@ void rank_proposals(const PlanConfig& config, const PlanInput& input, const std:
   std::vector<Ranked> ranked;
   for (std::size_t i = 0; i < proposals.size(); ++i) {
     const ClusterProposal& p = proposals[i];
+    const double background = st.background.depth_at(p.centre.x, p.centre.y);
     GdiEvaluation e;
     if (plus) {
-      const double height = st.background.depth_at(p.centre.x, p.centre.y) - palm_depth(input.depth, p.centre);
+      const double height = background - palm_depth(input.depth, p.centre);
       const GdiPlusEvaluation best =
           evaluate_gdi_plus_best(config.gdi_plus, config.gripper, K, input.depth, p.centre, p.phi_rad, height);
       if (!best.valid()) ++plus_rejects[to_string(best.reject)];
@@ -137,8 +138,7 @@ void rank_proposals(const PlanConfig& config, const PlanInput& input, const std:
     } else {
       e = evaluate_gdi(config.gdi, config.gripper, K, input.depth, p.centre, p.phi_rad + M_PI_2);
     }
-    const bool above = e.valid && st.background.depth_at(p.centre.x, p.centre.y) - e.z_centre_m >
-                                      config.filter.depth_margin_m;
+    const bool above = e.valid && background - e.z_centre_m > config.filter.depth_margin_m;
     const bool fits = e.valid && (plus || pixels_to_metres(K, config.gripper.opening_px, e.z_centre_m) <=
                                               config.gripper.max_opening_m);
     st.candidates.push_back(e);
