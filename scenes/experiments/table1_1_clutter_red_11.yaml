@@ -6,7 +6,7 @@ label: Clutter(Red)
 environment: bin
 arrangement: clutter
 objects: 11
-planners: [gdi_max, gdi_share, gdi_share_noise_free, gdi_share_true_segmentation, oracle, gdi_share_memory, oracle_memory]   # both readings of equation 2, one without the noise, one on the true segmentation, the cell's ceiling, and two with a failure memory (results/gap.md)
+planners: [gdi_max, gdi_share, gdi_share_noise_free, gdi_share_true_segmentation, oracle, gdi_share_memory, oracle_memory, gdi_plus]   # both readings of equation 2, one without the noise, one on the true segmentation, the cell's ceiling, two with a failure memory (results/gap.md), and GDI+ (README: "GDI+")
 seed: 101
 paper: {not: 11, op: 10, mt: 12, alpha: 90.9, beta: 91.67}
 k: {min: 6, max: 12}          # the paper: 6 to 12 in clutter, whatever the count

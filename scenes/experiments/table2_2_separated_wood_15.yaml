@@ -6,7 +6,7 @@ label: Seperated(Wood)
 environment: table
 arrangement: separated
 objects: 15
-planners: [gdi_max, gdi_share, gdi_share_noise_free, gdi_share_true_segmentation, oracle, gdi_share_memory, oracle_memory]   # both readings of equation 2, one without the noise, one on the true segmentation, the cell's ceiling, and two with a failure memory (results/gap.md)
+planners: [gdi_max, gdi_share, gdi_share_noise_free, gdi_share_true_segmentation, oracle, gdi_share_memory, oracle_memory, gdi_plus]   # both readings of equation 2, one without the noise, one on the true segmentation, the cell's ceiling, two with a failure memory (results/gap.md), and GDI+ (README: "GDI+")
 seed: 202
 paper: {not: 15, op: 15, mt: 15, alpha: 100, beta: 100}
 k: {per_object: true}         # the paper: K = the objects present when separated

@@ -7,7 +7,7 @@ label: Clutter(Red)
 environment: bin
 arrangement: clutter
 objects: 10
-planners: [random, centroid, min_eigen_axis, highest_point, gdi_max, gdi_share, oracle]
+planners: [random, centroid, min_eigen_axis, highest_point, gdi_max, gdi_share, oracle, gdi_plus]
 seed: 301
 k: {min: 6, max: 12}
 repeats: 10

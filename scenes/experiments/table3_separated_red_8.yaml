@@ -7,7 +7,7 @@ label: Seperated(Red)
 environment: bin
 arrangement: separated
 objects: 8
-planners: [random, centroid, min_eigen_axis, highest_point, gdi_max, gdi_share, oracle]
+planners: [random, centroid, min_eigen_axis, highest_point, gdi_max, gdi_share, oracle, gdi_plus]
 seed: 302
 k: {per_object: true}
 repeats: 10

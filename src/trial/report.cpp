@@ -274,6 +274,7 @@ const std::vector<std::string> kTable12Order = {"gdi",
                                                 "gdi_share_noise_free",
                                                 "gdi_share_true_segmentation",
                                                 "gdi_share_memory",
+                                                "gdi_plus",
                                                 "oracle",
                                                 "oracle_memory",
                                                 "random",
@@ -291,10 +292,13 @@ const std::vector<std::string> kTable3Order = {"random",
                                                "gdi_share_noise_free",
                                                "gdi_share_true_segmentation",
                                                "gdi_share_memory",
+                                               "gdi_plus",
                                                "oracle",
                                                "oracle_memory"};
 
 bool is_gdi(const std::string& planner) { return planner.rfind("gdi", 0) == 0; }
+/// A form of the paper's GDI (GDI+ is binpick's, not the paper's).
+bool is_paper_gdi(const std::string& planner) { return is_gdi(planner) && planner != "gdi_plus"; }
 
 /// Table I or II: the paper's row and binpick's rows for each experiment, then
 /// the averages.
@@ -366,7 +370,8 @@ std::string paper_table3(const std::string& planner) {
   if (planner == "centroid" || planner == "min_eigen_axis" || planner == "highest_point") {
     return "92% no clutter, 40% clutter (heuristic strategies)";
   }
-  if (is_gdi(planner)) return "95.5% no clutter, 88.18% clutter (proposed)";
+  if (is_paper_gdi(planner)) return "95.5% no clutter, 88.18% clutter (proposed)";
+  if (planner == "gdi_plus") return "— (beyond the paper)";
   return "";
 }
 
@@ -628,6 +633,58 @@ std::string method_legend(const std::vector<ExperimentSummaryInput>& experiments
 
 }  // namespace
 
+namespace {
+
+using PairedRuns = std::map<std::pair<std::string, int>, RunMetrics>;  // (experiment, repeat) -> metrics
+
+/// The paired alpha difference a - b (pp, mean ± 95% CI, then `unit`) over
+/// the runs both have, and their count.
+std::string paired_alpha_text(const PairedRuns& a, const PairedRuns& b, const std::string& unit = "") {
+  std::vector<double> d;
+  for (const auto& [key, m] : a) {
+    const auto p = b.find(key);
+    if (p != b.end()) d.push_back(100 * (m.alpha - p->second.alpha));
+  }
+  return ci_text(mean_ci95(d), 1) + unit + " (n=" + std::to_string(d.size()) + ")";
+}
+
+/// GDI+ against the targets it was built for (issue 15; README: GDI+): in
+/// clutter at least 10 pp above the better reading of the paper's GDI and
+/// within 10 pp of the oracle, separated at least 95 %; and, on its trials,
+/// what ended the ones that failed. "" when gdi_plus did not run.
+template <class FailedText>
+std::string gdi_plus_targets(const std::string& table, const std::map<std::string, PairedRuns>& by,
+                             FailedText failed_text) {
+  const auto plus = by.find("gdi_plus");
+  if (plus == by.end()) return "";
+  const auto mean_alpha = [](const PairedRuns& runs) {
+    std::vector<double> v;
+    for (const auto& [key, m] : runs) v.push_back(100 * m.alpha);
+    return mean_ci95(v).mean;
+  };
+  std::string s = "\nGDI+ against its targets (README: GDI+; " +
+                  std::string(table == "I" ? "clutter: at least 10 pp above the better reading of GDI, within 10 pp "
+                                             "of the oracle"
+                                           : "separated: at least 95 %") +
+                  "), paired on the same scenes:\n\n";
+  s += "- alpha " + fixed(mean_alpha(plus->second), 2) + " %\n";
+  // The better reading of the paper's equation 2 on these runs.
+  std::string best;
+  for (const char* reading : {"gdi_share", "gdi_max"}) {
+    const auto r = by.find(reading);
+    if (r != by.end() && (best.empty() || mean_alpha(r->second) > mean_alpha(by.at(best)))) best = reading;
+  }
+  if (!best.empty()) s += "- change from `" + best + "` (the better reading of GDI): " +
+                          paired_alpha_text(plus->second, by.at(best), " pp") + "\n";
+  if (const auto o = by.find("oracle"); o != by.end())
+    s += "- change from `oracle`: " + paired_alpha_text(plus->second, o->second, " pp") + "\n";
+  const std::string failed = failed_text("gdi_plus");
+  if (!failed.empty()) s += "- its trials that failed, by how they ended (share of all its trials): " + failed + "\n";
+  return s;
+}
+
+}  // namespace
+
 std::string gap_markdown(const ReportProvenance& provenance, const std::vector<ExperimentSummaryInput>& experiments) {
   struct Step {
     std::string method;  // "" for the paper's row
@@ -655,6 +712,10 @@ std::string gap_markdown(const ReportProvenance& provenance, const std::vector<E
        "gdi_share"},
       {"oracle_memory", "protocol: the oracle with a failure memory",
        "the same memory for the oracle; change from `oracle`", "oracle"},
+      {"gdi_plus", "beyond the paper: GDI+ (the metric gripper), Kinect V1 noise",
+       "stage 5's index replaced by GDI+'s (the fingers' footprint, free depth, stroke, room and palm in metres; "
+       "README: GDI+); change from `gdi_share`",
+       "gdi_share"},
   };
   std::string s = markdown_heading("# binpick: the gap to the paper, step by step", provenance);
   s += "Each row changes one thing from the row above, on the same scenes and seeds (each repeat of an "
@@ -665,10 +726,11 @@ std::string gap_markdown(const ReportProvenance& provenance, const std::vector<E
   for (const auto& [table, arrangement] :
        std::vector<std::pair<std::string, std::string>>{{"I", "clutter"}, {"II", "separated"}}) {
     // (planner) -> (experiment, repeat) -> metrics
-    std::map<std::string, std::map<std::pair<std::string, int>, RunMetrics>> by;
+    std::map<std::string, PairedRuns> by;
     // (planner) -> its trials and their successes: its grasps, its pushes.
     struct Tries {
       int grasps = 0, grasps_ok = 0, pushes = 0, pushes_ok = 0;
+      std::map<std::string, int> failed;  // outcome -> trials that ended so
     };
     std::map<std::string, Tries> tries;
     std::vector<double> paper_alpha, paper_beta;
@@ -686,6 +748,7 @@ std::string gap_markdown(const ReportProvenance& provenance, const std::vector<E
           if (!run.limits.is_trial(a)) continue;
           (a.push ? n.pushes : n.grasps) += 1;
           (a.push ? n.pushes_ok : n.grasps_ok) += a.success() ? 1 : 0;
+          if (!a.success()) ++n.failed[to_string(a.outcome)];
         }
       }
     }
@@ -693,7 +756,7 @@ std::string gap_markdown(const ReportProvenance& provenance, const std::vector<E
     MdTable t({"Step", "What changes from the row above", "alpha (%)", "change (pp)", "beta (%)",
                "trials succeeded (%)", "runs"},
               {false, false, true, true, true, true, true});
-    const std::map<std::pair<std::string, int>, RunMetrics>* previous = nullptr;
+    const PairedRuns* previous = nullptr;
     double previous_alpha = paper_alpha.empty() ? NAN : mean_ci95(paper_alpha).mean;
     bool previous_is_paper = true;
     for (const Step& step : steps) {
@@ -723,12 +786,7 @@ std::string gap_markdown(const ReportProvenance& provenance, const std::vector<E
       if (previous_is_paper && std::isfinite(previous_alpha)) {
         change = fixed(a.mean - previous_alpha, 1);
       } else if (previous) {
-        std::vector<double> d;
-        for (const auto& [key, m] : it->second) {
-          const auto p = previous->find(key);
-          if (p != previous->end()) d.push_back(100 * (m.alpha - p->second.alpha));
-        }
-        change = ci_text(mean_ci95(d), 1) + " (n=" + std::to_string(d.size()) + ")";
+        change = paired_alpha_text(it->second, *previous);
       }
       const Tries& n = tries.at(step.method);  // pooled over the runs: the share of all their trials that picked
       const int trials = n.grasps + n.pushes, successes = n.grasps_ok + n.pushes_ok;
@@ -761,6 +819,18 @@ std::string gap_markdown(const ReportProvenance& provenance, const std::vector<E
            "finger on a neighbour, offered after the free grasps (a finger may push it aside, as on a real cell). "
            "The oracle's target (90 %) is on its grasps: what they fail at, the cell fails at.\n\n" +
            pushes;
+    s += gdi_plus_targets(table, by, [&](const std::string& m) {
+      const auto n = tries.find(m);
+      if (n == tries.end()) return std::string();
+      const int trials = n->second.grasps + n->second.pushes;
+      std::vector<std::pair<int, std::string>> failed;
+      for (const auto& [outcome, count] : n->second.failed) failed.emplace_back(-count, outcome);
+      std::sort(failed.begin(), failed.end());
+      std::string text;
+      for (const auto& [minus_count, outcome] : failed)
+        text += (text.empty() ? "" : ", ") + outcome + " " + fixed(-100.0 * minus_count / trials, 1) + " %";
+      return text;
+    });
   }
   return s;
 }
@@ -926,7 +996,7 @@ std::optional<PaperTable3> paper_table3_value(const std::string& planner) {
   // The same figures as paper_table3()'s text.
   if (planner == "random") return PaperTable3{0.15, 0.15};
   if (planner == "centroid" || planner == "min_eigen_axis" || planner == "highest_point") return PaperTable3{0.40, 0.92};
-  if (is_gdi(planner)) return PaperTable3{0.8818, 0.955};
+  if (is_paper_gdi(planner)) return PaperTable3{0.8818, 0.955};
   return std::nullopt;
 }
 

@@ -159,7 +159,7 @@ TEST(SweepPlan, ShardsSplitTheRunsExactlyOnce) {
   for (const std::string bad : {"3/3", "-1/3", "1/0", "1", "1/2x", "a/b", "0/10001"})
     EXPECT_THROW(bench::parse_shard(bad), std::invalid_argument) << bad;
   bench::Experiment e = bench::read_experiment(bench::experiment_path("table3_clutter_red_10"));
-  e.repeats = 10;  // 7 planners: 70 runs
+  e.repeats = 10;  // 8 planners: 80 runs
   const auto jobs = bench::make_jobs({e});
   std::vector<int> owners(jobs.size(), 0);
   std::set<int> sizes;
@@ -172,9 +172,9 @@ TEST(SweepPlan, ShardsSplitTheRunsExactlyOnce) {
       ++owners[j];
       ++per_repeat[jobs[j].repeat];
     }
-    for (const auto& [repeat, n] : per_repeat) EXPECT_EQ(n, 7) << "repeat " << repeat << " split";
+    for (const auto& [repeat, n] : per_repeat) EXPECT_EQ(n, 8) << "repeat " << repeat << " split";
   }
-  EXPECT_EQ(sizes, (std::set<int>{21, 28}));  // 10 scenes in 3: 4, 3, 3
+  EXPECT_EQ(sizes, (std::set<int>{24, 32}));  // 10 scenes in 3: 4, 3, 3
   for (int n : owners) EXPECT_EQ(n, 1);
   EXPECT_EQ(bench::shard_jobs(jobs, bench::Shard{}).size(), jobs.size());
 }

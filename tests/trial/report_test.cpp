@@ -489,7 +489,9 @@ std::vector<ExperimentSummaryInput> ledger_experiments() {
             run_of(e.name, "gdi_max", 1, 4, "FSFFFFF", RunEnd::kFailureCap),
             run_of(e.name, "gdi_share_memory", 0, 4, "SSSS", RunEnd::kCleared),
             run_of(e.name, "gdi_share_memory", 1, 4, "SSFSS", RunEnd::kCleared),
-            run_of(e.name, "oracle_memory", 1, 4, "SSSS", RunEnd::kCleared)};
+            run_of(e.name, "oracle_memory", 1, 4, "SSSS", RunEnd::kCleared),
+            run_of(e.name, "gdi_plus", 0, 4, "SSSS", RunEnd::kCleared),
+            run_of(e.name, "gdi_plus", 1, 4, "SSFF", RunEnd::kFailureCap)};
   // The oracle's second run: its failed trial and the success after it were pushes.
   e.runs[1].attempts[2].push = true;
   e.runs[1].attempts[3].push = true;
@@ -500,7 +502,7 @@ TEST(GapMarkdown, StepsFromThePaperToGdiInOrderWithPairedChanges) {
   const std::string md = gap_markdown(provenance(), ledger_experiments());
   EXPECT_EQ(md.rfind("# binpick: the gap to the paper", 0), 0u);
   const auto rows = table_rows(md, "## Table I (clutter)");
-  ASSERT_EQ(rows.size(), 9u);  // header + 8 steps
+  ASSERT_EQ(rows.size(), 10u);  // header + 9 steps
   EXPECT_EQ(rows[1][0], "paper (the real cell)");
   EXPECT_EQ(rows[1][2], "100.00");
   EXPECT_EQ(rows[2][0], "oracle, this cell (`oracle`)");
@@ -537,10 +539,30 @@ TEST(GapMarkdown, StepsFromThePaperToGdiInOrderWithPairedChanges) {
   EXPECT_EQ(rows[8][0], "protocol: the oracle with a failure memory (`oracle_memory`)");
   EXPECT_EQ(rows[8][3], "25.0 (n=1)");
   EXPECT_EQ(rows[8][6], "1");
-  // Table II has no runs: its steps are there, unmeasured.
+  // GDI+ is paired with gdi_share, the index it replaces: OP 4, 2 (100, 50)
+  // against 75, 50: +25 and 0.
+  EXPECT_EQ(rows[9][0], "beyond the paper: GDI+ (the metric gripper), Kinect V1 noise (`gdi_plus`)");
+  EXPECT_EQ(rows[9][3].rfind("12.5 ±", 0), 0u) << rows[9][3];
+  // Its targets: against the better reading (gdi_share's 62.5 beats
+  // gdi_max's 25) and the oracle (100, 75: 0 and -25), and its failures
+  // (2 of its 8 trials slipped).
+  EXPECT_NE(md.find("GDI+ against its targets (README: GDI+; clutter: at least 10 pp above the better reading of "
+                    "GDI, within 10 pp of the oracle)"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("- alpha 75.00 %\n- change from `gdi_share` (the better reading of GDI): 12.5 ±"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("- change from `oracle`: -12.5 ±"), std::string::npos) << md;
+  EXPECT_NE(md.find("pp (n=2)\n- its trials that failed, by how they ended (share of all its trials): slipped "
+                    "25.0 %\n"),
+            std::string::npos)
+      << md;
+  // Table II has no runs: its steps are there, unmeasured, and no GDI+ targets.
   const auto ii = table_rows(md, "## Table II (separated)");
-  ASSERT_EQ(ii.size(), 9u);
+  ASSERT_EQ(ii.size(), 10u);
   EXPECT_EQ(ii[2][6], "0");
+  EXPECT_EQ(md.find("separated: at least 95 %"), std::string::npos);
 }
 
 TEST(TablesMarkdown, ListsBothGdiReadingsAndTheOracleWithTheirMeaning) {
@@ -554,14 +576,17 @@ TEST(TablesMarkdown, ListsBothGdiReadingsAndTheOracleWithTheirMeaning) {
   EXPECT_NE(md.find("- `oracle`: oracle"), std::string::npos);
   // Table III falls back to their Table I runs (marked), after the baselines.
   const auto iii = table_rows(md, "## Table III — comparison of strategies");
-  ASSERT_GE(iii.size(), 11u);
+  ASSERT_GE(iii.size(), 12u);
   EXPECT_EQ(iii[5][0], "gdi_max");
   EXPECT_EQ(iii[6][0], "gdi_share");
   EXPECT_EQ(iii[7][0], "gdi_share_true_segmentation");
   EXPECT_EQ(iii[8][0], "gdi_share_memory");
-  EXPECT_EQ(iii[9][0], "oracle");
-  EXPECT_EQ(iii[9][1], "87.50 ± 158.83 †");
-  EXPECT_EQ(iii[10][0], "oracle_memory");
+  // GDI+ is binpick's, not the paper's: no paper figure beside it.
+  EXPECT_EQ(iii[9][0], "gdi_plus");
+  EXPECT_EQ(iii[9][6], "— (beyond the paper)");
+  EXPECT_EQ(iii[10][0], "oracle");
+  EXPECT_EQ(iii[10][1], "87.50 ± 158.83 †");
+  EXPECT_EQ(iii[11][0], "oracle_memory");
 }
 
 TEST(IsolationMarkdown, CountsEachMethodPerEnvironmentAndNamesPoolObjectsBelowTarget) {
