@@ -35,7 +35,7 @@ binpick_add_test(sim_tests
 
 # 20 settled bin scenes seen by the tilted camera, planned three ways.
 binpick_add_test(tilted_tote_tests
-  SOURCES sim/tilted_tote_test.cpp
+  SOURCES sim/tilted_tote_test.cpp sim/gdi_plus_frames_test.cpp
   LIBS binpick::sim)
 
 binpick_add_test(bench_tests

@@ -15,6 +15,7 @@
 #include "binpick/sim/cell.hpp"
 #include "binpick/sim/kinect_noise.hpp"
 #include "binpick/sim/trial_cell.hpp"
+#include "sim/frame_truth.hpp"
 
 namespace binpick {
 namespace {
@@ -24,51 +25,10 @@ const objects::Catalog& catalog() {
   return c;
 }
 
-// What the ground truth says is at a pixel: the noise-free depth's point and
-// the body seen there.
-enum class Seen { kObject, kFloor, kWallOrRim, kOutside };
-const char* name(Seen s) {
-  switch (s) {
-    case Seen::kObject: return "object";
-    case Seen::kFloor: return "floor";
-    case Seen::kWallOrRim: return "wall or rim";
-    case Seen::kOutside: return "outside the tote";
-  }
-  return "?";
-}
-
-struct Truth {
-  DepthImage depth;          // noise-free [m]
-  cv::Mat1i bodies;          // body id per pixel, -1 none
-  CameraModel camera;
-  int bin_body = -1;
-  std::vector<int> object_bodies;
-  // The tote's inner floor (the site task_space's top face), world.
-  Eigen::Vector3d floor_min, floor_max;
-
-  Seen at(cv::Point2d px, Eigen::Vector3d* p_world = nullptr) const {
-    const int u = static_cast<int>(std::lround(px.x));
-    const int v = static_cast<int>(std::lround(px.y));
-    if (u < 0 || v < 0 || u >= depth.cols || v >= depth.rows || !is_valid_depth(depth(v, u))) return Seen::kOutside;
-    const Eigen::Vector3d p = camera.X_world_camera * deproject(camera.intrinsics, u, v, depth(v, u));
-    if (p_world) *p_world = p;
-    const int body = bodies(v, u);
-    for (int b : object_bodies) {
-      if (body == b) return Seen::kObject;
-    }
-    if (body != bin_body) return Seen::kOutside;  // ground, stand, drop box, robot
-    // The bin: its floor is z = floor_max.z within 5 mm and between the
-    // inner faces; anything else of it is a wall's face or its rim.
-    const bool between_walls = p.x() > floor_min.x() + 0.002 && p.x() < floor_max.x() - 0.002 &&
-                               p.y() > floor_min.y() + 0.002 && p.y() < floor_max.y() - 0.002;
-    return between_walls && std::abs(p.z() - floor_max.z()) < 0.005 ? Seen::kFloor : Seen::kWallOrRim;
-  }
-};
-
-// A finger's end of the closing line in the image.
-cv::Point2d finger(const Grasp& g, double side) {
-  return g.centre_px + side * 0.5 * g.opening_px * cv::Point2d(std::cos(g.theta_rad), std::sin(g.theta_rad));
-}
+using test::FrameTruth;
+using test::name;
+using test::Seen;
+using test::finger;
 
 struct Tally {
   int frames = 0, grasps = 0;
@@ -77,7 +37,7 @@ struct Tally {
   std::string where;  // the first few grasps on a wall or rim, for the message
 };
 
-void count(const Truth& truth, const PlanResult& result, std::uint64_t seed, const std::string& roi, Tally& t) {
+void count(const FrameTruth& truth, const PlanResult& result, std::uint64_t seed, const std::string& roi, Tally& t) {
   for (const Grasp& g : result.grasps) {
     ++t.grasps;
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
@@ -113,16 +73,9 @@ TEST(TiltedTote, NoGraspOnAWallOrRimWithTheWorldBoxTaskSpaceIn20Frames) {
   Tally with_box, with_polygon, whole_image;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     auto cell = sim::generate_scene(scene, catalog(), seed, {});
-    Truth truth;
     const sim::Frame frame = cell->render_camera("kinect_tilted", {true, false, true});
-    truth.depth = frame.depth;
-    truth.bodies = frame.segmentation;
-    truth.camera = cell->camera_model_of("kinect_tilted");
-    truth.bin_body = mj_name2id(cell->model(), mjOBJ_BODY, "bin");
-    truth.object_bodies = cell->object_bodies();
+    const FrameTruth truth = FrameTruth::of(*cell, "kinect_tilted", frame);
     const std::array<Eigen::Vector3d, 4> corners = sim::task_space_corners(cell->model(), cell->data());
-    truth.floor_min = corners[0].cwiseMin(corners[2]);
-    truth.floor_max = corners[0].cwiseMax(corners[2]);
     ASSERT_GE(truth.bin_body, 0);
 
     PlanInput input;
