@@ -93,7 +93,7 @@ target_link_libraries(binpick_plot PUBLIC opencv_core PRIVATE PkgConfig::PLPLOT 
 # binpick::experiments — experiment files and the runner that plays them in
 # the simulated cell on every core (binpick::trial's loop over binpick::sim),
 # and the tables and plots of their results.
-add_library(binpick_experiments bench/experiment.cpp bench/sweep.cpp bench/charts.cpp bench/results_page.cpp)
+add_library(binpick_experiments bench/experiment.cpp bench/sweep.cpp bench/charts.cpp bench/results_page.cpp bench/grade.cpp)
 add_library(binpick::experiments ALIAS binpick_experiments)
 target_include_directories(binpick_experiments PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(binpick_experiments PUBLIC binpick::trial binpick::sim binpick::io binpick::plot

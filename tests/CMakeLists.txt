@@ -39,7 +39,7 @@ binpick_add_test(tilted_tote_tests
   LIBS binpick::sim)
 
 binpick_add_test(bench_tests
-  SOURCES bench/sweep_test.cpp bench/charts_test.cpp
+  SOURCES bench/sweep_test.cpp bench/charts_test.cpp bench/grade_test.cpp
   LIBS binpick::experiments)
 
 binpick_add_test(plot_tests

@@ -640,6 +640,115 @@ std::vector<Spec> specs() {
   return v;
 }
 
+// ---- The graded set (models/graded/): 25 objects on a 5 x 5 grid, like
+// EGAD's (Morrison et al. 2020: shape complexity x grasp difficulty), built
+// so that a planner's success can be read off per cell. Every object is a
+// grip section of the row's size swept along x, with the column's parts:
+//
+//   columns (complexity, parts as designed, before split_base's four):
+//     c0 bar (1), c1 L shape (the bar and an end block, 2), c2 dumbbell (end
+//     blocks at both ends, 3), c3 comb (the bar in two and four fins across
+//     it, 22-27 mm apart: about a finger's width, 6), c4 arc (12 segments on a half circle, 12);
+//   rows (difficulty), the grip section across the bar (width a, height b):
+//     d0 easy: 45 x 40 mm, 150 g, friction 0.9 (room on both sides of the
+//        fingers, flat faces, well above the 25 mm depth margin);
+//     d1 narrow: 28 x 27 mm, 60 g (a small target for a palm point: an
+//        error of 14 mm misses it);
+//     d2 thin: 60 x 14 mm, 80 g (below the paper's 25 mm depth margin:
+//        stage 2 cannot see it over the floor);
+//     d3 round: a cylinder of 55 mm, 200 g, friction 0.5 (rolls, and curved
+//        sides under the pads);
+//     d4 heavy near the stroke: 76 x 50 mm, 900 g, friction 0.7 (9 mm of
+//        the 85 mm stroke to spare, and a mass the grip must hold).
+// "Tall" is not a row: dropped into clutter, a tall object lies down (the
+// built-in set has tall items). Names: cC_dD_<shape>_<difficulty>; binpick
+// objects grade reads the cell from them.
+struct GradedRow {
+  const char* name;
+  double a, b, length, mass_kg, friction;
+  bool round;
+  const char* what;
+};
+constexpr GradedRow kGradedRows[5] = {
+    {"easy", 0.045, 0.040, 0.13, 0.15, 0.9, false, "wide easy grip, 45 x 40 mm section"},
+    {"narrow", 0.028, 0.027, 0.12, 0.06, 0.8, false, "narrow grip, 28 x 27 mm section"},
+    {"thin", 0.060, 0.014, 0.12, 0.08, 0.8, false, "thin, 60 x 14 mm section (below the 25 mm depth margin)"},
+    {"round", 0.055, 0.055, 0.13, 0.20, 0.5, true, "round, a 55 mm cylinder, friction 0.5"},
+    {"heavy", 0.076, 0.050, 0.14, 0.90, 0.7, false, "heavy near the stroke, 76 x 50 mm section, 900 g"},
+};
+constexpr const char* kGradedColumns[5] = {"bar", "lshape", "dumbbell", "comb", "arc"};
+constexpr const char* kGradedColumnText[5] = {"a bar", "an L shape", "a dumbbell", "a comb", "an arc"};
+
+// A piece of the row's section from x0 to x1 along x, `grow` wider and
+// taller (a block or a disc), resting on z = 0 and centred in y.
+// `sides`: the disc's (the arc's 12 pieces take fewer, to keep the visual
+// mesh under 2,000 triangles).
+Shape section(const GradedRow& row, double x0, double x1, double grow = 0.0, int sides = 24) {
+  if (row.round) {
+    const double r = 0.5 * row.a + 0.5 * grow;
+    // The discs on the bar's axis (z = 0 here: the object is recentred on
+    // its centre of mass when written).
+    return moved(rotated(cylinder(r, x1 - x0, sides, 0.002), Vector3d::UnitY(), kPi / 2), Vector3d(x0, 0, 0));
+  }
+  return moved(box(x1 - x0, row.a + grow, row.b + grow, 0.002), Vector3d(0.5 * (x0 + x1), 0, 0));
+}
+
+Shape graded_shape(int column, const GradedRow& row) {
+  const double h = 0.5 * row.length, block = 0.03, fin = 0.008;
+  Shape s;
+  switch (column) {
+    case 0:
+      return section(row, -h, h);
+    case 1:
+      add(s, section(row, -h, h - block + kOverlap));
+      add(s, section(row, h - block, h, 0.024));
+      return s;
+    case 2:
+      add(s, section(row, -h + block - kOverlap, h - block + kOverlap));
+      add(s, section(row, -h, -h + block, 0.024));
+      add(s, section(row, h - block, h, 0.024));
+      return s;
+    case 3:
+      add(s, section(row, -h, kOverlap / 2));
+      add(s, section(row, -kOverlap / 2, h));
+      for (int k = 0; k < 4; ++k) {
+        const double x = -h + (k + 0.5) * row.length / 4;
+        add(s, section(row, x - fin / 2, x + fin / 2, 0.03));
+      }
+      return s;
+    default: {
+      // 12 segments on a half circle of radius length / 2, each overlapping
+      // the next; the arc's chord along x.
+      const int n = 12;
+      const double seg = kPi * h / n;
+      for (int k = 0; k < n; ++k) {
+        const double angle = kPi * (k + 0.5) / n;
+        Shape piece = section(row, -0.5 * seg - kOverlap, 0.5 * seg + kOverlap, 0.0, 16);
+        piece = rotated(std::move(piece), Vector3d::UnitZ(), angle + kPi / 2);
+        add(s, moved(std::move(piece), Vector3d(h * std::cos(angle), h * std::sin(angle), 0)));
+      }
+      return s;
+    }
+  }
+}
+
+std::vector<Spec> graded_specs() {
+  std::vector<Spec> v;
+  for (int d = 0; d < 5; ++d) {
+    const GradedRow& row = kGradedRows[d];
+    for (int c = 0; c < 5; ++c) {
+      const std::string name =
+          "c" + std::to_string(c) + "_d" + std::to_string(d) + "_" + kGradedColumns[c] + "_" + row.name;
+      v.push_back({name, "graded",
+                   std::string("graded set: ") + kGradedColumnText[c] + ", " + row.what, row.mass_kg, row.friction,
+                   [c, &row] { return graded_shape(c, row); },
+                   "grid cell: complexity " + std::to_string(c) + " (" + kGradedColumns[c] + "), difficulty " +
+                       std::to_string(d) + " (" + row.name + ")"});
+    }
+  }
+  return v;
+}
+
 // The convex hull of `pts` clipped to the half-space n.x <= d (its points).
 Points clipped(const Points& pts, const Vector3d& n, double d) {
   const bo::Mesh h = bo::convex_hull(pts);
@@ -707,78 +816,126 @@ void write_file(const std::filesystem::path& p, const std::string& text) {
   if (!out) throw std::runtime_error("cannot write " + p.string());
 }
 
+const std::string kGradedReadme =
+    "# The graded object set\n\n"
+    "Generated by `tools/make_objects.cpp` (`cmake --build build --target make_objects && "
+    "build/tools/make_objects --graded .`); do not edit by hand. 25 objects on a 5 x 5 grid, as EGAD's "
+    "(Morrison et al., 2020): shape complexity across, grasp difficulty down. Each object is a grip section "
+    "swept along x with the column's parts; the files are laid out as the built-in set's "
+    "(models/objects/README.md), collision parts convex, the resting part split in four.\n\n"
+    "| | c0 bar (1 part) | c1 L shape (2) | c2 dumbbell (3) | c3 comb (6) | c4 arc (12) |\n"
+    "|---|---|---|---|---|---|\n"
+    "| d0 easy: 45 x 40 mm, 150 g, friction 0.9 | c0_d0 | c1_d0 | c2_d0 | c3_d0 | c4_d0 |\n"
+    "| d1 narrow: 28 x 27 mm, 60 g | c0_d1 | c1_d1 | c2_d1 | c3_d1 | c4_d1 |\n"
+    "| d2 thin: 60 x 14 mm (below the 25 mm depth margin), 80 g | c0_d2 | c1_d2 | c2_d2 | c3_d2 | c4_d2 |\n"
+    "| d3 round: a 55 mm cylinder, 200 g, friction 0.5 | c0_d3 | c1_d3 | c2_d3 | c3_d3 | c4_d3 |\n"
+    "| d4 heavy near the stroke: 76 x 50 mm, 900 g, friction 0.7 | c0_d4 | c1_d4 | c2_d4 | c3_d4 | c4_d4 |\n\n"
+    "The L and the dumbbell have end blocks 30 mm long, 24 mm wider and taller than the section (wider "
+    "than the stroke in the heavy row: there only the bar fits the gripper); the comb's four fins are 8 mm "
+    "thick and 30 mm wider and taller, 22-27 mm apart (about a finger's 22 mm); the arc is 12 segments on "
+    "a half circle of the bar's length. \"Tall\" is not a row: dropped into clutter a tall object lies "
+    "down (the built-in set has tall items). `binpick objects grade` reads each object's cell from its "
+    "name (cC_dD_...).\n\n";
+
+// Writes `specs` into `dir` (a folder per object and catalog.yaml); returns
+// the README's table of them.
+std::string write_library(const std::filesystem::path& dir, const std::vector<Spec>& specs) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  bo::Catalog cat;
+  cat.folder = dir.string();
+  std::string table =
+      "| name | category | stands for | size x y z [mm] | mass [g] | parts | visual triangles |\n"
+      "|---|---|---|---|---|---|---|\n";
+  for (const Spec& spec : specs) {
+    Shape s = spec.build();
+    split_base(s);
+    // Rest on z = 0, then recentre on the centre of mass (of the visual solid).
+    bo::Mesh vis = s.visual;
+    const bo::MassProperties mp0 = bo::mass_properties(vis);
+    if (!(mp0.volume_m3 > 0)) throw std::runtime_error(spec.name + ": visual volume not positive");
+    const Vector3d c = mp0.centroid;
+    for (auto& v : vis.vertices) v = (v - c).unaryExpr([](double x) { return round7(x); });
+    const bo::MassProperties mp = bo::mass_properties(vis);
+    const double density = spec.mass_kg / mp.volume_m3;
+    const Eigen::Matrix3d I = mp.inertia_unit_density * density;
+    const bo::MeshReport rep = bo::inspect(vis);
+    if (!rep.watertight() || rep.degenerate_triangles || rep.triangles > 2000)
+      throw std::runtime_error(spec.name + ": visual mesh not clean (" + std::to_string(rep.boundary_edges) +
+                               " boundary, " + std::to_string(rep.non_manifold_edges) + " non-manifold, " +
+                               std::to_string(rep.degenerate_triangles) + " degenerate, " +
+                               std::to_string(rep.triangles) + " triangles)");
+    if (s.parts.size() > 16) throw std::runtime_error(spec.name + ": more than 16 parts");
+    const fs::path odir = dir / spec.name;
+    fs::remove_all(odir);
+    fs::create_directories(odir);
+    write_file(odir / "visual.obj", bo::obj_text(vis, "binpick object " + spec.name + ": visual mesh, metres"));
+    bo::CatalogEntry e;
+    e.name = spec.name;
+    e.category = spec.category;
+    e.stands_for = spec.stands_for;
+    e.dimensions_m = bo::extent(vis).unaryExpr([](double x) { return round7(x); });
+    e.mass_kg = spec.mass_kg;
+    e.friction = spec.friction;
+    e.volume_m3 = std::round(mp.volume_m3 * 1e12) / 1e12;
+    // Seven significant digits of the largest moment (products of inertia
+    // that are only round-off become 0).
+    const double quantum = std::pow(10.0, std::floor(std::log10(I.diagonal().maxCoeff())) - 6);
+    auto r = [quantum](double x) { return std::round(x / quantum) * quantum; };
+    e.inertia_kg_m2 << r(I(0, 0)), r(I(1, 1)), r(I(2, 2)), r(I(0, 1)), r(I(0, 2)), r(I(1, 2));
+    e.visual_file = spec.name + "/visual.obj";
+    e.visual_file = spec.name + "/visual.obj";
+    for (std::size_t k = 0; k < s.parts.size(); ++k) {
+      Points pts = s.parts[k];
+      for (auto& v : pts) v = (v - c).unaryExpr([](double x) { return round7(x); });
+      bo::Mesh hull = bo::convex_hull(pts);
+      if (hull.vertices.size() > 64) throw std::runtime_error(spec.name + ": part with more than 64 hull vertices");
+      char fname[32];
+      std::snprintf(fname, sizeof fname, "collision_%02d.obj", static_cast<int>(k));
+      write_file(odir / fname, bo::obj_text(hull, "binpick object " + spec.name + ": convex collision part " +
+                                                       std::to_string(k)));
+      e.collision_files.push_back(spec.name + "/" + fname);
+    }
+    e.note = spec.note;
+    cat.objects.push_back(e);
+    char row[512];
+    std::snprintf(row, sizeof row, "| %s | %s | %s | %.0f x %.0f x %.0f | %.0f | %d | %d |\n", e.name.c_str(),
+                  e.category.c_str(), e.stands_for.c_str(), e.dimensions_m.x() * 1e3, e.dimensions_m.y() * 1e3,
+                  e.dimensions_m.z() * 1e3, e.mass_kg * 1e3, e.parts(), rep.triangles);
+    table += row;
+    std::cout << row;
+  }
+  write_file(dir / "catalog.yaml", bo::catalog_yaml(cat));
+  std::cout << cat.objects.size() << " objects written to " << dir.string() << "\n";
+  return table;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
     namespace fs = std::filesystem;
-    const fs::path root = argc > 1 ? fs::path(argv[1]) : fs::path(".");
-    const fs::path dir = root / "models" / "objects";
-    fs::create_directories(dir);
-    bo::Catalog cat;
-    cat.folder = dir.string();
-    std::string table =
-        "| name | category | stands for | size x y z [mm] | mass [g] | parts | visual triangles |\n"
-        "|---|---|---|---|---|---|---|\n";
-    for (const Spec& spec : specs()) {
-      Shape s = spec.build();
-      split_base(s);
-      // Rest on z = 0, then recentre on the centre of mass (of the visual solid).
-      bo::Mesh vis = s.visual;
-      const bo::MassProperties mp0 = bo::mass_properties(vis);
-      if (!(mp0.volume_m3 > 0)) throw std::runtime_error(spec.name + ": visual volume not positive");
-      const Vector3d c = mp0.centroid;
-      for (auto& v : vis.vertices) v = (v - c).unaryExpr([](double x) { return round7(x); });
-      const bo::MassProperties mp = bo::mass_properties(vis);
-      const double density = spec.mass_kg / mp.volume_m3;
-      const Eigen::Matrix3d I = mp.inertia_unit_density * density;
-      const bo::MeshReport rep = bo::inspect(vis);
-      if (!rep.watertight() || rep.degenerate_triangles || rep.triangles > 2000)
-        throw std::runtime_error(spec.name + ": visual mesh not clean (" + std::to_string(rep.boundary_edges) +
-                                 " boundary, " + std::to_string(rep.non_manifold_edges) + " non-manifold, " +
-                                 std::to_string(rep.degenerate_triangles) + " degenerate, " +
-                                 std::to_string(rep.triangles) + " triangles)");
-      if (s.parts.size() > 16) throw std::runtime_error(spec.name + ": more than 16 parts");
-      const fs::path odir = dir / spec.name;
-      fs::remove_all(odir);
-      fs::create_directories(odir);
-      write_file(odir / "visual.obj", bo::obj_text(vis, "binpick object " + spec.name + ": visual mesh, metres"));
-      bo::CatalogEntry e;
-      e.name = spec.name;
-      e.category = spec.category;
-      e.stands_for = spec.stands_for;
-      e.dimensions_m = bo::extent(vis).unaryExpr([](double x) { return round7(x); });
-      e.mass_kg = spec.mass_kg;
-      e.friction = spec.friction;
-      e.volume_m3 = std::round(mp.volume_m3 * 1e12) / 1e12;
-      // Seven significant digits of the largest moment (products of inertia
-      // that are only round-off become 0).
-      const double quantum = std::pow(10.0, std::floor(std::log10(I.diagonal().maxCoeff())) - 6);
-      auto r = [quantum](double x) { return std::round(x / quantum) * quantum; };
-      e.inertia_kg_m2 << r(I(0, 0)), r(I(1, 1)), r(I(2, 2)), r(I(0, 1)), r(I(0, 2)), r(I(1, 2));
-      e.visual_file = spec.name + "/visual.obj";
-      e.visual_file = spec.name + "/visual.obj";
-      for (std::size_t k = 0; k < s.parts.size(); ++k) {
-        Points pts = s.parts[k];
-        for (auto& v : pts) v = (v - c).unaryExpr([](double x) { return round7(x); });
-        bo::Mesh hull = bo::convex_hull(pts);
-        if (hull.vertices.size() > 64) throw std::runtime_error(spec.name + ": part with more than 64 hull vertices");
-        char fname[32];
-        std::snprintf(fname, sizeof fname, "collision_%02d.obj", static_cast<int>(k));
-        write_file(odir / fname, bo::obj_text(hull, "binpick object " + spec.name + ": convex collision part " +
-                                                         std::to_string(k)));
-        e.collision_files.push_back(spec.name + "/" + fname);
-      }
-      e.note = spec.note;
-      cat.objects.push_back(e);
-      char row[512];
-      std::snprintf(row, sizeof row, "| %s | %s | %s | %.0f x %.0f x %.0f | %.0f | %d | %d |\n", e.name.c_str(),
-                    e.category.c_str(), e.stands_for.c_str(), e.dimensions_m.x() * 1e3, e.dimensions_m.y() * 1e3,
-                    e.dimensions_m.z() * 1e3, e.mass_kg * 1e3, e.parts(), rep.triangles);
-      table += row;
-      std::cout << row;
+    bool graded = false;
+    fs::path root = ".";
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      if (arg == "--graded") graded = true;
+      else if (arg == "-h" || arg == "--help") {
+        std::cout << "Usage: make_objects [--graded] [ROOT]\n"
+                     "Writes the built-in objects into ROOT/models/objects/ (default ROOT: .), or with\n"
+                     "--graded the graded 5 x 5 set into ROOT/models/graded/. The same build writes the\n"
+                     "same bytes.\n";
+        return 0;
+      } else root = arg;
     }
-    write_file(dir / "catalog.yaml", bo::catalog_yaml(cat));
+    if (graded) {
+      const fs::path dir = root / "models" / "graded";
+      const std::string table = write_library(dir, graded_specs());
+      write_file(dir / "README.md", kGradedReadme + table);
+      return 0;
+    }
+    const fs::path dir = root / "models" / "objects";
+    const std::string table = write_library(dir, specs());
     write_file(dir / "README.md",
                "# Built-in objects\n\n"
                "Generated by `tools/make_objects.cpp` (`cmake --build build --target make_objects && "
@@ -800,7 +957,6 @@ int main(int argc, char** argv) {
                "Categories: `apc2016` / `arc2017` are look-alikes of Amazon Picking Challenge 2016 and Amazon "
                "Robotics Challenge 2017 rigid items; `household` / `office` are everyday items.\n\n" +
                    table);
-    std::cout << cat.objects.size() << " objects written to " << dir.string() << "\n";
     return 0;
   } catch (const std::exception& ex) {
     std::cerr << "make_objects: " << ex.what() << "\n";

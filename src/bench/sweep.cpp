@@ -1,5 +1,7 @@
 #include "binpick/bench/sweep.hpp"
 
+#include "binpick/bench/grade.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -331,6 +333,7 @@ io::OutputSet report_files(const Sweep& sweep, const std::vector<trial::RunRecor
     out.add("tables.md", trial::tables_markdown(prov, summaries));
     out.add("gap.md", trial::gap_markdown(prov, summaries));
     out.add("sweep.md", trial::experiments_markdown(prov, summaries));
+    if (is_grade(sweep.experiments)) add_grade_files(out, prov, grade_table(sweep.experiments, table_runs));
   }
   if (!sweep.isolation.empty()) {
     const std::set<std::string> pool(sweep.pool.begin(), sweep.pool.end());

@@ -20,6 +20,7 @@
 #include "binpick/io/results_io.hpp"
 #include "binpick/sim/cell.hpp"
 #include "binpick/bench/experiment.hpp"
+#include "binpick/bench/grade.hpp"
 #include "binpick/bench/results_page.hpp"
 #include "binpick/bench/sweep.hpp"
 #include "binpick/version.hpp"
@@ -157,22 +158,32 @@ objects::Catalog load_catalog(const std::string& path) {
 }
 
 // A sweep's catalogue: the built-in one, a user's, or (objects try) the
-// built-in one with the user's object added.
+// built-in one with the user's object added, or (objects grade) with every
+// object of the graded catalogue.
 objects::Catalog sweep_catalog(const bench::Sweep& sweep) {
   objects::Catalog catalog = load_catalog(sweep.catalog);
   if (sweep.try_object.empty() || sweep.catalog.empty()) return catalog;
-  const objects::CatalogEntry* entry = catalog.find(sweep.try_object);
-  if (!entry) throw io::InputError(catalog.folder, "no object '" + sweep.try_object + "'");
+  // "*" (objects grade): every object of the sweep's catalogue.
+  std::vector<const objects::CatalogEntry*> entries;
+  if (sweep.try_object == "*") {
+    for (const auto& e : catalog.objects) entries.push_back(&e);
+  } else if (const objects::CatalogEntry* entry = catalog.find(sweep.try_object)) {
+    entries.push_back(entry);
+  } else {
+    throw io::InputError(catalog.folder, "no object '" + sweep.try_object + "'");
+  }
   objects::Catalog merged = load_catalog("");
-  merged.objects.erase(std::remove_if(merged.objects.begin(), merged.objects.end(),
-                                      [&](const objects::CatalogEntry& x) { return x.name == entry->name; }),
-                       merged.objects.end());
-  // Built-in files are relative to the built-in folder; the object's to its own.
-  objects::CatalogEntry moved = *entry;
   const fs::path rel = fs::relative(fs::path(catalog.folder), fs::path(merged.folder));
-  moved.visual_file = (rel / entry->visual_file).lexically_normal().string();
-  for (auto& f : moved.collision_files) f = (rel / f).lexically_normal().string();
-  merged.objects.push_back(moved);
+  for (const objects::CatalogEntry* entry : entries) {
+    merged.objects.erase(std::remove_if(merged.objects.begin(), merged.objects.end(),
+                                        [&](const objects::CatalogEntry& x) { return x.name == entry->name; }),
+                         merged.objects.end());
+    // Built-in files are relative to the built-in folder; the object's to its own.
+    objects::CatalogEntry moved = *entry;
+    moved.visual_file = (rel / entry->visual_file).lexically_normal().string();
+    for (auto& f : moved.collision_files) f = (rel / f).lexically_normal().string();
+    merged.objects.push_back(moved);
+  }
   return merged;
 }
 
@@ -677,6 +688,52 @@ int run_try(const TrialOptions& o, const std::string& command) {
   });
 }
 
+// objects grade: each graded object alone and in clutter, by each planner;
+// DIR/grade.md and the heat maps come with the report (bench/grade).
+int run_grade(const TrialOptions& o, const std::vector<std::string>& requested, const std::string& command) {
+  return guarded("binpick objects grade", [&] {
+    const std::string catalog_path = o.catalog.empty() ? sim::data_dir() + "/models/graded" : o.catalog;
+    const objects::Catalog catalog = load_catalog(catalog_path);
+    std::vector<std::string> names = requested;
+    if (names.empty())
+      for (const auto& e : catalog.objects) names.push_back(e.name);
+    for (const auto& n : names) {
+      if (!catalog.find(n)) throw io::InputError(catalog.folder, "no object '" + n + "'");
+      if (!bench::grade_cell(n))
+        throw io::InputError(catalog.folder, "object '" + n +
+                                                 "' has no grid cell: a graded object is named cC_dD_... with C "
+                                                 "and D in 0..4 (tools/make_objects --graded)");
+    }
+    std::vector<trial::Method> planners;
+    const std::vector<std::string> planner_names =
+        o.planners.empty() ? std::vector<std::string>{"random", "centroid", "min_eigen_axis", "highest_point",
+                                                      "gdi_max", "gdi_share", "gdi_plus", "oracle"}
+                           : o.planners;
+    for (const auto& p : planner_names) {
+      const auto m = trial::method_from_string(p);
+      if (!m) throw std::invalid_argument("--planner: no planner '" + p + "'");
+      planners.push_back(*m);
+    }
+    bench::GradeConfig g;
+    if (o.repeats > 0) g.repeats = o.repeats;
+    if (o.attempts_objects > 0) g.clutter_objects = o.attempts_objects;
+    if (o.seed >= 0) g.seed = static_cast<std::uint64_t>(o.seed);
+    const std::vector<std::string> companions = bench::clutter_companions(load_catalog(""));
+    std::vector<bench::Experiment> experiments;
+    for (const auto& n : names)
+      for (auto& e : bench::grade_experiments(n, companions, planners, g)) experiments.push_back(std::move(e));
+    TrialOptions opts = o;
+    if (opts.out.empty()) opts.out = "results/graded";
+    bench::Sweep sweep = make_sweep(experiments, command, o.no_sleep);
+    sweep.catalog = catalog_path;
+    sweep.try_object = "*";
+    const int code = run_new(sweep, opts, "binpick objects grade");
+    std::printf("grade: %s/grade.md, %s/plots/grade_alone.png, %s/plots/grade_clutter.png\n", opts.out.c_str(),
+                opts.out.c_str(), opts.out.c_str());
+    return code;
+  });
+}
+
 // objects isolation: objects alone, the oracle and both GDI readings.
 int run_isolation(const TrialOptions& o, const std::vector<std::string>& requested, const std::string& command) {
   return guarded("binpick objects isolation", [&] {
@@ -853,6 +910,30 @@ void add_objects_try_command(CLI::App& objects_app, const std::string& command, 
     t->add_option("--threads", o->threads, "Simulations at once (0: every core)")->check(CLI::Range(0, 256));
     add_no_sleep(t, *o);
     t->callback([&run, o, names, command] { run = [o, names, command] { return run_isolation(*o, *names, command); }; });
+  }
+  {
+    auto o = std::make_shared<TrialOptions>();
+    auto names = std::make_shared<std::vector<std::string>>();
+    CLI::App* t = objects_app.add_subcommand(
+        "grade", "Grade planners on the graded object set (models/graded: 5 x 5, shape complexity x grasp "
+                 "difficulty): each object alone in the bin in random resting poses (one trial each) and in "
+                 "clutter in the bin among built-in objects, by each planner on the same scenes. Writes "
+                 "DIR/grade.md (a grid per planner) and DIR/plots/grade_alone.png, grade_clutter.png (a heat map "
+                 "per planner), with the attempt log; resumable with binpick sweep --resume DIR.");
+    t->add_option("names", *names, "Objects to grade (default: every object of the catalogue)");
+    t->add_option("--catalog", o->catalog, "Graded catalogue file or folder (default: the built-in models/graded)");
+    t->add_option("--planner", o->planners,
+                  "Planners (default: random centroid min_eigen_axis highest_point gdi_max gdi_share gdi_plus "
+                  "oracle)");
+    t->add_option("--repeats", o->repeats, "Resting poses alone, and clutter scenes, per object and planner (default 3)")
+        ->check(CLI::Range(1, 100));
+    t->add_option("--clutter", o->attempts_objects, "Objects in a clutter scene, the graded one among them (default 5)")
+        ->check(CLI::Range(2, 20));
+    t->add_option("--seed", o->seed, "Scene seed (default 7)")->check(CLI::NonNegativeNumber);
+    t->add_option("--out", o->out, "Output folder (default: results/graded)");
+    t->add_option("--threads", o->threads, "Simulations at once (0: every core)")->check(CLI::Range(0, 256));
+    add_no_sleep(t, *o);
+    t->callback([&run, o, names, command] { run = [o, names, command] { return run_grade(*o, *names, command); }; });
   }
   auto o = std::make_shared<TrialOptions>();
   CLI::App* t = objects_app.add_subcommand(

@@ -13,7 +13,7 @@ namespace binpick::objects {
 
 namespace {
 
-const std::set<std::string> kCategories = {"apc2016", "arc2017", "household", "office", "user"};
+const std::set<std::string> kCategories = {"apc2016", "arc2017", "household", "office", "user", "graded"};
 const std::set<std::string> kKeys = {"name",   "category",  "stands_for", "dimensions_m", "mass_kg",
                                      "friction", "volume_m3", "inertia_kg_m2", "parts",    "files",
                                      "source_sha256", "note"};

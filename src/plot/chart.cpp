@@ -180,6 +180,74 @@ void draw(const Chart& c) {
   }
 }
 
+// One heat-map panel in the page's viewport (x0, x1, y0, y1).
+void draw_grid(const Grid& g, double x0v, double x1v, double y0v, double y1v) {
+  const double nc = static_cast<double>(g.columns.size()), nr = static_cast<double>(g.rows.size());
+  plvpor(x0v, x1v, y0v, y1v);
+  plwind(0.0, nc, 0.0, nr);
+  plschr(0.0, 0.9);
+  for (std::size_t r = 0; r < g.rows.size(); ++r) {
+    for (std::size_t c = 0; c < g.columns.size(); ++c) {
+      const double v = g.values[r][c];
+      const double y0 = nr - 1.0 - static_cast<double>(r), x0 = static_cast<double>(c);
+      if (has(v)) {
+        plcol1(v / 100.0);
+      } else {
+        plcol0(kGrid);
+      }
+      box(x0, x0 + 1.0, y0, y0 + 1.0);
+      plcol0(has(v) && v > 55.0 ? 0 : kInk);  // white on dark cells
+      char text[16];
+      std::snprintf(text, sizeof text, "%.0f", v);
+      plptex(x0 + 0.5, y0 + 0.38, 1.0, 0.0, 0.5, has(v) ? text : "-");
+    }
+  }
+  plcol0(kInk);
+  plbox("bc", 1.0, 0, "bc", 1.0, 0);
+  plschr(0.0, 0.75);
+  for (std::size_t c = 0; c < g.columns.size(); ++c)
+    plmtex("b", 1.2, (static_cast<double>(c) + 0.5) / nc, 0.5, g.columns[c].c_str());
+  for (std::size_t r = 0; r < g.rows.size(); ++r)
+    plmtex("lv", 0.6, (nr - static_cast<double>(r) - 0.5) / nr, 1.0, g.rows[r].c_str());
+  plschr(0.0, 1.0);
+  plmtex("t", 0.8, 0.5, 0.5, g.title.c_str());
+}
+
+// The panels on one page, `per_row` a row, under the title and over the
+// note (one line each, across the page).
+void draw_grids(const std::vector<Grid>& panels, int per_row, const std::string& title, const std::string& note) {
+  // Colour map 1: white to dark green.
+  const PLFLT at[2] = {0.0, 1.0}, red[2] = {1.0, 0.0}, green[2] = {1.0, 0.39}, blue[2] = {1.0, 0.11};
+  plscmap1l(1, 2, at, red, green, blue, nullptr);
+  pladv(0);
+  const int rows = static_cast<int>((panels.size() + static_cast<std::size_t>(per_row) - 1) /
+                                    static_cast<std::size_t>(per_row));
+  const double top = 0.90, bottom = 0.06;  // page share for the title above and the note below
+  const double w = 1.0 / per_row, h = (top - bottom) / rows;
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    const double col = static_cast<double>(static_cast<int>(i) % per_row);
+    const double row = static_cast<double>(static_cast<int>(i) / per_row);
+    const double y1 = top - row * h;
+    draw_grid(panels[i], col * w + 0.26 * w, col * w + 0.95 * w, y1 - 0.80 * h, y1 - 0.12 * h);
+  }
+  plvpor(0.0, 1.0, 0.0, 1.0);
+  plwind(0.0, 1.0, 0.0, 1.0);
+  plcol0(kInk);
+  plschr(0.0, 1.1);
+  plptex(0.5, 0.5 * (1.0 + top) - 0.01, 1.0, 0.0, 0.5, title.c_str());
+  plschr(0.0, 0.8);
+  plptex(0.5, 0.5 * bottom - 0.01, 1.0, 0.0, 0.5, note.c_str());
+}
+
+void check_grids(const std::vector<Grid>& panels, int per_row, int width, int height) {
+  if (panels.empty()) throw std::invalid_argument("render_grids: no panel to draw");
+  if (per_row < 1) throw std::invalid_argument("render_grids: per_row must be at least 1");
+  for (const Grid& g : panels) g.validate();
+  if (width < 200 || width > 4000 || height < 200 || height > 4000) {
+    throw std::invalid_argument("render_grids: size must be 200..4000 px a side");
+  }
+}
+
 // PLplot keeps its state in globals: one chart at a time.
 std::mutex& plplot_mutex() {
   static std::mutex m;
@@ -239,6 +307,64 @@ void Chart::validate() const {
   }
 }
 
+void Grid::validate() const {
+  if (rows.empty() || columns.empty()) throw std::invalid_argument("grid '" + title + "': no row or no column");
+  if (values.size() != rows.size())
+    throw std::invalid_argument("grid '" + title + "': " + std::to_string(values.size()) + " rows of values for " +
+                                std::to_string(rows.size()) + " rows");
+  for (const auto& row : values) {
+    if (row.size() != columns.size())
+      throw std::invalid_argument("grid '" + title + "': a row of " + std::to_string(row.size()) + " values for " +
+                                  std::to_string(columns.size()) + " columns");
+    for (double v : row)
+      if (!std::isnan(v) && !(v >= 0.0 && v <= 100.0))
+        throw std::invalid_argument("grid '" + title + "': a value outside [0, 100]");
+  }
+}
+
+cv::Mat3b render_grids_image(const std::vector<Grid>& panels, int per_row, const std::string& title,
+                             const std::string& note, int width, int height) {
+  check_grids(panels, per_row, width, height);
+  std::vector<unsigned char> rgb(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3, 255);
+  {
+    std::lock_guard<std::mutex> lock(plplot_mutex());
+    require_device("memcairo", "plplot-driver-cairo");
+    plsdev("memcairo");
+    plsmem(width, height, rgb.data());
+    set_colours();
+    plssub(1, 1);
+    plinit();
+    draw_grids(panels, per_row, title, note);
+    plend();
+  }
+  const cv::Mat wrapped(height, width, CV_8UC3, rgb.data());
+  cv::Mat3b bgr;
+  cv::cvtColor(wrapped, bgr, cv::COLOR_RGB2BGR);
+  return bgr;
+}
+
+std::string render_grids_svg(const std::vector<Grid>& panels, int per_row, const std::string& title,
+                             const std::string& note, int width, int height) {
+  check_grids(panels, per_row, width, height);
+  char* data = nullptr;
+  std::size_t size = 0;
+  std::lock_guard<std::mutex> lock(plplot_mutex());
+  require_device("svg", "libplplot17");
+  FILE* memory = open_memstream(&data, &size);
+  if (memory == nullptr) throw std::runtime_error("render_grids_svg: open_memstream failed");
+  plsdev("svg");
+  plsfile(memory);
+  plspage(0.0, 0.0, width, height, 0, 0);
+  set_colours();
+  plssub(1, 1);
+  plinit();
+  draw_grids(panels, per_row, title, note);
+  plend();  // closes `memory`
+  std::string svg(data, size);
+  std::free(data);
+  return svg;
+}
+
 cv::Mat3b render_image(const Chart& chart, int width, int height) {
   chart.validate();
   if (width < 200 || width > 4000 || height < 200 || height > 4000) {
@@ -251,6 +377,7 @@ cv::Mat3b render_image(const Chart& chart, int width, int height) {
     plsdev("memcairo");
     plsmem(width, height, rgb.data());
     set_colours();
+    plssub(1, 1);
     plinit();
     draw(chart);
     plend();
@@ -273,6 +400,7 @@ std::string render_svg(const Chart& chart) {
   plsfile(memory);
   plspage(0.0, 0.0, 1100, 620, 0, 0);
   set_colours();
+  plssub(1, 1);
   plinit();
   draw(chart);
   plend();  // closes `memory`

@@ -1,5 +1,7 @@
 #include "binpick/trial/report.hpp"
 
+#include "binpick/trial/markdown_table.hpp"
+
 #include "binpick/trial/method.hpp"
 #include "binpick/trial/table_stats.hpp"
 
@@ -141,75 +143,6 @@ std::string attempt_rows(const std::vector<RunRecord>& runs, bool with_timing) {
 }
 
 // ---------------------------------------------------------------- Markdown
-
-/// Display width of UTF-8 text: code points, not bytes ("±", "—", "†").
-std::size_t display_width(const std::string& s) {
-  std::size_t n = 0;
-  for (unsigned char c : s) {
-    if ((c & 0xC0) != 0x80) ++n;
-  }
-  return n;
-}
-
-std::string md_cell(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '|') out += '\\';
-    out += (c == '\n' || c == '\r') ? ' ' : c;
-  }
-  return out;
-}
-
-/// A pipe table with its columns padded, so that it reads in a terminal as
-/// well as it renders on GitHub. `right` marks right-aligned (number) columns.
-class MdTable {
- public:
-  MdTable(std::vector<std::string> header, std::vector<bool> right)
-      : header_(std::move(header)), right_(std::move(right)) {
-    right_.resize(header_.size(), false);
-  }
-  void add(std::vector<std::string> row) {
-    row.resize(header_.size());
-    rows_.push_back(std::move(row));
-  }
-  bool empty() const { return rows_.empty(); }
-  std::string str() const {
-    std::vector<std::vector<std::string>> cells;
-    cells.push_back(escaped(header_));
-    for (const auto& row : rows_) cells.push_back(escaped(row));
-    std::vector<std::size_t> width(header_.size(), 3);
-    for (const auto& row : cells) {
-      for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], display_width(row[c]));
-    }
-    std::string s = render(cells[0], width);
-    s += '|';
-    for (std::size_t c = 0; c < width.size(); ++c) {
-      s += ' ' + std::string(width[c] - (right_[c] ? 1 : 0), '-') + (right_[c] ? ":" : "") + " |";
-    }
-    s += '\n';
-    for (std::size_t r = 1; r < cells.size(); ++r) s += render(cells[r], width);
-    return s;
-  }
-
- private:
-  static std::vector<std::string> escaped(const std::vector<std::string>& row) {
-    std::vector<std::string> out;
-    out.reserve(row.size());
-    for (const auto& c : row) out.push_back(md_cell(c));
-    return out;
-  }
-  std::string render(const std::vector<std::string>& row, const std::vector<std::size_t>& width) const {
-    std::string s = "|";
-    for (std::size_t c = 0; c < row.size(); ++c) {
-      const std::string pad(width[c] - display_width(row[c]), ' ');
-      s += ' ' + (right_[c] ? pad + row[c] : row[c] + pad) + " |";
-    }
-    return s + '\n';
-  }
-  std::vector<std::string> header_;
-  std::vector<bool> right_;
-  std::vector<std::vector<std::string>> rows_;
-};
 
 const char* const kDash = "—";
 

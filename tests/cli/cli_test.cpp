@@ -574,6 +574,35 @@ TEST_F(Cli, ObjectsIsolationWritesTheTableOfObjectsAlone) {
   expect_bad_input("objects isolation no_such_object", "objects", "no object 'no_such_object'");
 }
 
+TEST_F(Cli, ObjectsGradeWritesAGridPerPlannerAndRefusesUngradedObjects) {
+  const Outcome r = run("objects grade c0_d0_bar_easy --planner oracle gdi_plus --repeats 1 --clutter 2 --threads 2 "
+                        "--out " + path("grade"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string md = slurp(path("grade/grade.md"));
+  EXPECT_NE(md.find("## oracle"), std::string::npos) << md;
+  EXPECT_NE(md.find("## gdi_plus"), std::string::npos) << md;
+  // The easy bar's cell is measured; the others have no runs.
+  const std::size_t row = md.find("| d0 easy", md.find("## oracle"));
+  ASSERT_NE(row, std::string::npos) << md;
+  std::vector<std::string> cells;
+  std::istringstream easy(md.substr(row, md.find('\n', row) - row));
+  for (std::string cell; std::getline(easy, cell, '|');) cells.push_back(cell);
+  ASSERT_GE(cells.size(), 4u) << md;
+  EXPECT_EQ(cells[2].find("—"), std::string::npos) << cells[2];  // c0 bar: measured
+  EXPECT_NE(cells[3].find("— / —"), std::string::npos) << cells[3];  // c1 L shape: not graded here
+  for (const char* f : {"plots/grade_alone.png", "plots/grade_clutter.png", "runs.csv", "sweep.json"})
+    EXPECT_TRUE(fs::exists(fs::path(path("grade")) / f)) << f;
+  // The clutter runs had the bar in them, among built-in objects.
+  const std::string csv = slurp(path("grade/runs.csv"));
+  const std::string rows = csv.substr(csv.find("wall_s\n") + 7);  // after the column header
+  EXPECT_NE(rows.find("grade_clutter_c0_d0_bar_easy,oracle,0,"), std::string::npos) << csv;
+  EXPECT_EQ(rows.find(",error,"), std::string::npos) << csv;
+  // The built-in catalogue's objects have no grid cell.
+  expect_bad_input("objects grade banana --catalog " + (fs::path(BINPICK_SOURCE_DIR) / "models/objects").string(),
+                   "models/objects", "object 'banana' has no grid cell");
+  expect_bad_input("objects grade no_such_object", "models/graded", "no object 'no_such_object'");
+}
+
 TEST_F(Cli, ObjectsTryRunsAnImportedMesh) {
   write("block.obj", shapes::obj(shapes::box(Eigen::Vector3d(0.04, 0.05, 0.06))));
   Outcome r = run("objects import " + path("block.obj") + " --name my_block --mass 0.2 --out " + path("user"));

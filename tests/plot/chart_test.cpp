@@ -101,5 +101,58 @@ TEST(Chart, BadChartsAreRefusedSayingWhat) {
   EXPECT_THROW((void)render_image(one_bar(1.0), 100, 620), std::invalid_argument);
 }
 
+
+/// A 2 x 2 panel: 0 and 100 on top, none and 50 below.
+Grid two_by_two() {
+  Grid g;
+  g.title = "planner";
+  g.columns = {"a", "b"};
+  g.rows = {"top", "bottom"};
+  g.values = {{0.0, 100.0}, {std::nan(""), 50.0}};
+  return g;
+}
+
+TEST(Grid, EachCellIsColouredByItsValue) {
+  const int w = 400, h = 400;
+  const cv::Mat3b image = render_grids_image({two_by_two()}, 1, "title", "note", w, h);
+  // One panel: its cells span x 0.26-0.95 and y 0.228-0.799 of the page
+  // (from the bottom); sampled in each cell's upper part, above its number.
+  const auto at = [&](double x, double y) { return image(static_cast<int>((1.0 - y) * h), static_cast<int>(x * w)); };
+  const cv::Vec3b zero = at(0.4325, 0.742), full = at(0.7775, 0.742), none = at(0.4325, 0.4565),
+                  half = at(0.7775, 0.4565);
+  EXPECT_EQ(zero, cv::Vec3b(255, 255, 255));
+  // 100: dark green (0, 100, 28 RGB), BGR in the image.
+  EXPECT_NEAR(full[2], 0, 3);
+  EXPECT_NEAR(full[1], 100, 3);
+  EXPECT_NEAR(full[0], 28, 3);
+  EXPECT_EQ(none, cv::Vec3b(215, 215, 215));  // no value: the grid's grey
+  // 50: halfway between white and the green.
+  EXPECT_NEAR(half[2], 128, 4);
+  EXPECT_NEAR(half[1], 177, 4);
+  EXPECT_NEAR(half[0], 142, 4);
+  // The same grids, the same pixels and bytes.
+  EXPECT_EQ(cv::countNonZero(cv::Mat(image != render_grids_image({two_by_two()}, 1, "title", "note", w, h)).reshape(1)),
+            0);
+  EXPECT_EQ(render_grids_svg({two_by_two()}, 1, "title", "note", w, h),
+            render_grids_svg({two_by_two()}, 1, "title", "note", w, h));
+}
+
+TEST(Grid, BadGridsAreRefusedSayingWhat) {
+  Grid g = two_by_two();
+  g.values[0][1] = 120.0;
+  EXPECT_THROW(render_grids_image({g}, 1, "", "", 400, 400), std::invalid_argument);
+  g = two_by_two();
+  g.values.pop_back();
+  try {
+    render_grids_image({g}, 1, "", "", 400, 400);
+    FAIL() << "a grid with a row of values missing was drawn";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("grid 'planner': 1 rows of values for 2 rows"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(render_grids_image({}, 1, "", "", 400, 400), std::invalid_argument);
+  EXPECT_THROW(render_grids_image({two_by_two()}, 0, "", "", 400, 400), std::invalid_argument);
+  EXPECT_THROW(render_grids_image({two_by_two()}, 1, "", "", 100, 400), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace binpick::plot

@@ -29,7 +29,7 @@ struct Sweep {
   std::string git_commit;
   std::string command;     ///< the command that planned it: the provenance of every table
   std::string catalog;     ///< the catalogue file or folder; empty: the built-in one
-  std::string try_object;  ///< `objects try`: the object merged into the built-in catalogue
+  std::string try_object;  ///< `objects try`: the object merged into the built-in catalogue; `objects grade`: "*", all of `catalog`
   std::vector<Experiment> experiments;  ///< tables.md, gap.md, sweep.md, the attempt logs, runs.csv
   std::vector<Experiment> isolation;    ///< objects.md and objects_attempts.csv
   std::vector<std::string> pool;        ///< the isolation objects the experiments draw

@@ -3,7 +3,7 @@
 //
 //   objects:
 //     - name: duct_tape_roll
-//       category: apc2016            # apc2016 | arc2017 | household | office | user
+//       category: apc2016            # apc2016 | arc2017 | household | office | user | graded
 //       stands_for: "Duck brand duct tape roll"
 //       dimensions_m: [0.095, 0.095, 0.05]   # extent of the visual mesh, x y z
 //       mass_kg: 0.16

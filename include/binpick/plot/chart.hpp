@@ -42,6 +42,28 @@ struct Chart {
   void validate() const;
 };
 
+/// A heat-map panel: one value per cell of a rows x columns grid (row 0 on
+/// top), each cell coloured from white (0) to dark green (100) and labelled
+/// with its value; NaN: no value (grey, "—").
+struct Grid {
+  std::string title;
+  std::vector<std::string> columns;  ///< left to right
+  std::vector<std::string> rows;     ///< top to bottom
+  std::vector<std::vector<double>> values;  ///< [row][column], in [0, 100] or NaN
+  /// Throws std::invalid_argument naming what is wrong: no row or column, a
+  /// row of another length, a value outside [0, 100].
+  void validate() const;
+};
+
+/// Grid panels side by side, `per_row` a row (the last row may be short),
+/// under one title and over one note, as an 8-bit BGR image of `width` x
+/// `height` px (200..4000). Same grids, same pixels. Throws as render_image.
+cv::Mat3b render_grids_image(const std::vector<Grid>& panels, int per_row, const std::string& title,
+                             const std::string& note, int width, int height);
+/// The same as SVG text.
+std::string render_grids_svg(const std::vector<Grid>& panels, int per_row, const std::string& title,
+                             const std::string& note, int width, int height);
+
 /// The chart as an 8-bit BGR image, `width` x `height` px (200..4000).
 /// Same chart, same pixels. Throws std::runtime_error naming the package
 /// where PLplot's cairo driver is missing (PLplot itself would end the
