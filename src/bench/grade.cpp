@@ -142,15 +142,17 @@ GradeTable grade_table(const std::vector<Experiment>& experiments, const std::ve
     GradeTally& g = t.tally[{run.planner, object, it->second.second}];
     ++g.runs;
     const std::string body = object + "_";
-    bool got = false;
+    bool got = false, aimed = false;
     for (const trial::AttemptRecord& a : run.attempts) {
       const bool picked_it = a.success() && starts_with(a.object, body);
+      const bool failed_at_it = !a.success() && (starts_with(a.target, body) || starts_with(a.object, body));
       got = got || picked_it;
-      if (!a.success() && (starts_with(a.target, body) || starts_with(a.object, body)))
-        ++g.failures[trial::to_string(a.outcome)];
+      aimed = aimed || picked_it || failed_at_it;
+      if (failed_at_it) ++g.failures[trial::to_string(a.outcome)];
     }
     if (run.end == trial::RunEnd::kError) ++g.failures["error"];
     g.picked += got ? 1 : 0;
+    g.never_aimed += aimed ? 0 : 1;
   }
   return t;
 }
@@ -202,15 +204,9 @@ std::string grade_markdown(const trial::ReportProvenance& provenance, const Grad
       // planned (or another object's was always first).
       for (const std::string& setting : kSettings) {
         const GradeTally* g = table.find(planner, object, setting);
-        int never_aimed = 0;
-        if (g) {
-          int failed = 0;
-          for (const auto& [outcome, n] : g->failures) failed += n;
-          never_aimed = failed == 0 ? g->runs - g->picked : 0;
-        }
-        if (never_aimed > 0)
-          text += (text.empty() ? "" : ", ") + setting + " never aimed at in " + std::to_string(never_aimed) +
-                  " run" + (never_aimed > 1 ? "s" : "");
+        if (g && g->never_aimed > 0)
+          text += (text.empty() ? "" : ", ") + setting + " never aimed at in " + std::to_string(g->never_aimed) +
+                  " run" + (g->never_aimed > 1 ? "s" : "");
       }
       row.push_back(text.empty() ? "—" : text);
     }

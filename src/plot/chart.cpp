@@ -185,7 +185,12 @@ void draw_grid(const Grid& g, double x0v, double x1v, double y0v, double y1v) {
   const double nc = static_cast<double>(g.columns.size()), nr = static_cast<double>(g.rows.size());
   plvpor(x0v, x1v, y0v, y1v);
   plwind(0.0, nc, 0.0, nr);
-  plschr(0.0, 0.9);
+  // Character heights (mm) that fit a cell and a label under it whatever the
+  // panel's size: a share of a cell's width on the page.
+  PLFLT page_x0, page_x1, page_y0, page_y1;
+  plgspa(&page_x0, &page_x1, &page_y0, &page_y1);  // the page in mm
+  const double cell_mm = (x1v - x0v) * (page_x1 - page_x0) / nc;
+  plschr(0.22 * cell_mm, 1.0);
   for (std::size_t r = 0; r < g.rows.size(); ++r) {
     for (std::size_t c = 0; c < g.columns.size(); ++c) {
       const double v = g.values[r][c];
@@ -204,13 +209,13 @@ void draw_grid(const Grid& g, double x0v, double x1v, double y0v, double y1v) {
   }
   plcol0(kInk);
   plbox("bc", 1.0, 0, "bc", 1.0, 0);
-  plschr(0.0, 0.75);
+  plschr(0.17 * cell_mm, 1.0);
   for (std::size_t c = 0; c < g.columns.size(); ++c)
     plmtex("b", 1.2, (static_cast<double>(c) + 0.5) / nc, 0.5, g.columns[c].c_str());
   for (std::size_t r = 0; r < g.rows.size(); ++r)
     plmtex("lv", 0.6, (nr - static_cast<double>(r) - 0.5) / nr, 1.0, g.rows[r].c_str());
-  plschr(0.0, 1.0);
-  plmtex("t", 0.8, 0.5, 0.5, g.title.c_str());
+  plschr(0.25 * cell_mm, 1.0);
+  plmtex("t", 1.0, 0.5, 0.5, g.title.c_str());
 }
 
 // The panels on one page, `per_row` a row, under the title and over the

@@ -583,11 +583,10 @@ std::string paired_alpha_text(const PairedRuns& a, const PairedRuns& b, const st
 
 /// GDI+ against the targets it was built for (issue 15; README: GDI+): in
 /// clutter at least 10 pp above the better reading of the paper's GDI and
-/// within 10 pp of the oracle, separated at least 95 %; and, on its trials,
-/// what ended the ones that failed. "" when gdi_plus did not run.
-template <class FailedText>
+/// within 10 pp of the oracle, separated at least 95 %; and `failed`, how
+/// its failed trials ended. "" when gdi_plus did not run.
 std::string gdi_plus_targets(const std::string& table, const std::map<std::string, PairedRuns>& by,
-                             FailedText failed_text) {
+                             const std::string& failed) {
   const auto plus = by.find("gdi_plus");
   if (plus == by.end()) return "";
   const auto mean_alpha = [](const PairedRuns& runs) {
@@ -611,7 +610,6 @@ std::string gdi_plus_targets(const std::string& table, const std::map<std::strin
                           paired_alpha_text(plus->second, by.at(best), " pp") + "\n";
   if (const auto o = by.find("oracle"); o != by.end())
     s += "- change from `oracle`: " + paired_alpha_text(plus->second, o->second, " pp") + "\n";
-  const std::string failed = failed_text("gdi_plus");
   if (!failed.empty()) s += "- its trials that failed, by how they ended (share of all its trials): " + failed + "\n";
   return s;
 }
@@ -752,18 +750,17 @@ std::string gap_markdown(const ReportProvenance& provenance, const std::vector<E
            "finger on a neighbour, offered after the free grasps (a finger may push it aside, as on a real cell). "
            "The oracle's target (90 %) is on its grasps: what they fail at, the cell fails at.\n\n" +
            pushes;
-    s += gdi_plus_targets(table, by, [&](const std::string& m) {
-      const auto n = tries.find(m);
-      if (n == tries.end()) return std::string();
+    // GDI+'s failed trials by outcome, the commonest first.
+    std::string plus_failed;
+    if (const auto n = tries.find("gdi_plus"); n != tries.end()) {
       const int trials = n->second.grasps + n->second.pushes;
       std::vector<std::pair<int, std::string>> failed;
       for (const auto& [outcome, count] : n->second.failed) failed.emplace_back(-count, outcome);
       std::sort(failed.begin(), failed.end());
-      std::string text;
       for (const auto& [minus_count, outcome] : failed)
-        text += (text.empty() ? "" : ", ") + outcome + " " + fixed(-100.0 * minus_count / trials, 1) + " %";
-      return text;
-    });
+        plus_failed += (plus_failed.empty() ? "" : ", ") + outcome + " " + fixed(-100.0 * minus_count / trials, 1) + " %";
+    }
+    s += gdi_plus_targets(table, by, plus_failed);
   }
   return s;
 }

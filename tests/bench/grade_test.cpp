@@ -140,8 +140,11 @@ TEST(GradeTable, CountsTheRunsThatPickedTheGradedObjectAndWhyItsTrialsFailed) {
   ASSERT_NE(heavy, std::string::npos);
   const std::string row = md.substr(heavy, md.find('\n', heavy) - heavy);
   EXPECT_NE(row.find("|           — / — |       50 / 100 |           — / — |"), std::string::npos) << row;
-  // gdi_share's trials at it: one slipped alone, one collided in clutter.
-  EXPECT_NE(md.find("alone slipped 1, clutter collision 1"), std::string::npos) << md;
+  // gdi_share's trials at it: one slipped alone, one collided in clutter;
+  // its second pose alone had no trial at it.
+  EXPECT_EQ(t.find("gdi_share", "c1_d4_lshape_heavy", "alone")->never_aimed, 1);
+  EXPECT_EQ(oracle_alone->never_aimed, 0);
+  EXPECT_NE(md.find("alone slipped 1, clutter collision 1, alone never aimed at in 1 run"), std::string::npos) << md;
 
   io::OutputSet out;
   add_grade_files(out, prov, t);

@@ -57,6 +57,7 @@ bool is_grade(const std::vector<Experiment>& experiments);
 struct GradeTally {
   int runs = 0;
   int picked = 0;                      ///< runs in which the graded object was picked
+  int never_aimed = 0;                 ///< runs that did not pick it and never aimed a trial at it
   std::map<std::string, int> failures; ///< outcome -> trials aimed at it that ended so
   double percent() const;              ///< 100 picked / runs; NaN without runs
 };
