@@ -41,6 +41,17 @@ void BM_Plan(benchmark::State& state) {
 }
 BENCHMARK(BM_Plan)->Unit(benchmark::kMillisecond);
 
+// GDI+ (stages 1-4, then the metric gripper on both closing lines of each
+// cluster) on the same frame; issue 15's target is 2 ms on one core.
+void BM_PlanGdiPlus(benchmark::State& state) {
+  PlanConfig config;
+  config.planner = PlannerKind::kGdiPlus;
+  const PlanInput& input = clutter();
+  std::uint64_t seed = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(plan(config, input, seed++));
+}
+BENCHMARK(BM_PlanGdiPlus)->Unit(benchmark::kMillisecond);
+
 void BM_PlanBaseline(benchmark::State& state) {
   PlanConfig config;
   config.planner = static_cast<PlannerKind>(state.range(0));
