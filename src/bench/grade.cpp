@@ -28,6 +28,18 @@ std::string pct_text(double v) {
   return b;
 }
 
+/// The mean of the values that are not NaN; NaN if none is.
+double mean_of(const std::vector<double>& values) {
+  double sum = 0.0;
+  int n = 0;
+  for (double v : values) {
+    if (std::isnan(v)) continue;
+    sum += v;
+    ++n;
+  }
+  return n ? sum / n : std::numeric_limits<double>::quiet_NaN();
+}
+
 /// The grid of one planner in one setting: the mean success of the objects
 /// in each cell (one object a cell in models/graded; NaN: none).
 std::vector<std::vector<double>> grid_values(const GradeTable& t, const std::string& planner,
@@ -174,14 +186,8 @@ std::string grade_markdown(const trial::ReportProvenance& provenance, const Grad
     const auto clutter = grid_values(table, planner, "clutter");
     for (int r = 0; r < 5; ++r) {
       std::vector<std::string> row = {kRows[static_cast<std::size_t>(r)]};
-      double sa = 0, sc = 0;
-      int na = 0, nc = 0;
-      for (int c = 0; c < 5; ++c) {
-        row.push_back(pct_text(alone[r][c]) + " / " + pct_text(clutter[r][c]));
-        if (!std::isnan(alone[r][c])) sa += alone[r][c], ++na;
-        if (!std::isnan(clutter[r][c])) sc += clutter[r][c], ++nc;
-      }
-      row.push_back(pct_text(na ? sa / na : NAN) + " / " + pct_text(nc ? sc / nc : NAN));
+      for (int c = 0; c < 5; ++c) row.push_back(pct_text(alone[r][c]) + " / " + pct_text(clutter[r][c]));
+      row.push_back(pct_text(mean_of(alone[r])) + " / " + pct_text(mean_of(clutter[r])));
       t.add(row);
     }
     s += "alone / in clutter, % of runs that picked the object\n\n" + t.str();
