@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -327,9 +328,11 @@ void Grid::validate() const {
   }
 }
 
-cv::Mat3b render_grids_image(const std::vector<Grid>& panels, int per_row, const std::string& title,
-                             const std::string& note, int width, int height) {
-  check_grids(panels, per_row, width, height);
+namespace {
+
+// The drawing `paint` does, as an 8-bit BGR image through PLplot's memcairo
+// driver, or as SVG text through its svg driver: one drawing at a time.
+cv::Mat3b png_of(int width, int height, const std::function<void()>& paint) {
   std::vector<unsigned char> rgb(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3, 255);
   {
     std::lock_guard<std::mutex> lock(plplot_mutex());
@@ -339,7 +342,7 @@ cv::Mat3b render_grids_image(const std::vector<Grid>& panels, int per_row, const
     set_colours();
     plssub(1, 1);
     plinit();
-    draw_grids(panels, per_row, title, note);
+    paint();
     plend();
   }
   const cv::Mat wrapped(height, width, CV_8UC3, rgb.data());
@@ -348,53 +351,7 @@ cv::Mat3b render_grids_image(const std::vector<Grid>& panels, int per_row, const
   return bgr;
 }
 
-std::string render_grids_svg(const std::vector<Grid>& panels, int per_row, const std::string& title,
-                             const std::string& note, int width, int height) {
-  check_grids(panels, per_row, width, height);
-  char* data = nullptr;
-  std::size_t size = 0;
-  std::lock_guard<std::mutex> lock(plplot_mutex());
-  require_device("svg", "libplplot17");
-  FILE* memory = open_memstream(&data, &size);
-  if (memory == nullptr) throw std::runtime_error("render_grids_svg: open_memstream failed");
-  plsdev("svg");
-  plsfile(memory);
-  plspage(0.0, 0.0, width, height, 0, 0);
-  set_colours();
-  plssub(1, 1);
-  plinit();
-  draw_grids(panels, per_row, title, note);
-  plend();  // closes `memory`
-  std::string svg(data, size);
-  std::free(data);
-  return svg;
-}
-
-cv::Mat3b render_image(const Chart& chart, int width, int height) {
-  chart.validate();
-  if (width < 200 || width > 4000 || height < 200 || height > 4000) {
-    throw std::invalid_argument("render_image: size must be 200..4000 px a side");
-  }
-  std::vector<unsigned char> rgb(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3, 255);
-  {
-    std::lock_guard<std::mutex> lock(plplot_mutex());
-    require_device("memcairo", "plplot-driver-cairo");
-    plsdev("memcairo");
-    plsmem(width, height, rgb.data());
-    set_colours();
-    plssub(1, 1);
-    plinit();
-    draw(chart);
-    plend();
-  }
-  const cv::Mat wrapped(height, width, CV_8UC3, rgb.data());
-  cv::Mat3b bgr;
-  cv::cvtColor(wrapped, bgr, cv::COLOR_RGB2BGR);
-  return bgr;
-}
-
-std::string render_svg(const Chart& chart) {
-  chart.validate();
+std::string svg_of(int width, int height, const std::function<void()>& paint) {
   char* data = nullptr;
   std::size_t size = 0;
   std::lock_guard<std::mutex> lock(plplot_mutex());
@@ -403,15 +360,42 @@ std::string render_svg(const Chart& chart) {
   if (memory == nullptr) throw std::runtime_error("render_svg: open_memstream failed");
   plsdev("svg");
   plsfile(memory);
-  plspage(0.0, 0.0, 1100, 620, 0, 0);
+  plspage(0.0, 0.0, width, height, 0, 0);
   set_colours();
   plssub(1, 1);
   plinit();
-  draw(chart);
+  paint();
   plend();  // closes `memory`
   std::string svg(data, size);
   std::free(data);
   return svg;
+}
+
+}  // namespace
+
+cv::Mat3b render_grids_image(const std::vector<Grid>& panels, int per_row, const std::string& title,
+                             const std::string& note, int width, int height) {
+  check_grids(panels, per_row, width, height);
+  return png_of(width, height, [&] { draw_grids(panels, per_row, title, note); });
+}
+
+std::string render_grids_svg(const std::vector<Grid>& panels, int per_row, const std::string& title,
+                             const std::string& note, int width, int height) {
+  check_grids(panels, per_row, width, height);
+  return svg_of(width, height, [&] { draw_grids(panels, per_row, title, note); });
+}
+
+cv::Mat3b render_image(const Chart& chart, int width, int height) {
+  chart.validate();
+  if (width < 200 || width > 4000 || height < 200 || height > 4000) {
+    throw std::invalid_argument("render_image: size must be 200..4000 px a side");
+  }
+  return png_of(width, height, [&] { draw(chart); });
+}
+
+std::string render_svg(const Chart& chart) {
+  chart.validate();
+  return svg_of(1100, 620, [&] { draw(chart); });
 }
 
 }  // namespace binpick::plot
