@@ -37,7 +37,8 @@ std::string describe(const Grasp& g, PlannerKind planner) {
   std::ostringstream s;
   s << "rank " << g.rank << ": pixel " << format("(%.1f, %.1f)", g.centre_px.x, g.centre_px.y)
     << " closing " << format("%.1f", g.theta_rad * 180.0 / M_PI) << " deg, "
-    << (planner == PlannerKind::kGdi ? "GDI " : planner == PlannerKind::kGdiPlus ? "GDI+ " : "score ") << format("%.4g", g.score) << "; world "
+    << (planner == PlannerKind::kGdi ? "GDI " : planner == PlannerKind::kGdiPlus ? "GDI+ " : "score ")
+    << format("%.4g", g.score) << "; world "
     << format("(%.3f, %.3f, %.3f)", g.centre_world_m.x(), g.centre_world_m.y(), g.centre_world_m.z())
     << " m, opening " << format("%.3f", g.opening_m) << " m, finger depth "
     << format("%.3f", g.finger_depth_m) << " m";

@@ -120,6 +120,16 @@ void count(const FrameTruth& truth, const PlanConfig& config, const PlanResult& 
   }
 }
 
+// The frame as a planner gets it: `noise` on the rendered depth, the
+// camera's model; the region of interest is the caller's.
+PlanInput noisy_input(const FrameTruth& truth, const sim::Frame& frame, const synth::KinectNoiseConfig& noise,
+                      std::uint64_t seed) {
+  PlanInput input;
+  input.camera = truth.camera;
+  input.depth = synth::apply_depth_noise(noise, frame.depth, truth.camera.intrinsics, seed);
+  return input;
+}
+
 struct Condition {
   std::string name;
   std::string camera = "kinect";
@@ -158,9 +168,7 @@ TEST(GdiPlusFrames, OverheadUnderFiveNoiseModelsPalmsOnObjectsFingersReachTheirD
     const sim::Frame frame = cell->render_camera("kinect", {true, false, true});
     const FrameTruth truth = FrameTruth::of(*cell, "kinect", frame);
     for (std::size_t i = 0; i < conditions.size(); ++i) {
-      PlanInput input;
-      input.camera = truth.camera;
-      input.depth = synth::apply_depth_noise(conditions[i].noise, frame.depth, truth.camera.intrinsics, seed);
+      PlanInput input = noisy_input(truth, frame, conditions[i].noise, seed);
       input.roi = sim::task_space_roi(cell->model(), cell->data(), truth.camera);
       count(truth, config, plan(config, input, seed), seed, tally[i]);
     }
@@ -195,9 +203,7 @@ TEST(GdiPlusFrames, TiltedCameraOverTheTotePalmsOnObjectsNotOnWalls) {
     auto cell = sim::generate_scene(scene, catalog(), seed, {});
     const sim::Frame frame = cell->render_camera("kinect_tilted", {true, false, true});
     const FrameTruth truth = FrameTruth::of(*cell, "kinect_tilted", frame);
-    PlanInput input;
-    input.camera = truth.camera;
-    input.depth = synth::apply_depth_noise(synth::KinectNoiseConfig{}, frame.depth, truth.camera.intrinsics, seed);
+    PlanInput input = noisy_input(truth, frame, synth::KinectNoiseConfig{}, seed);
     const TaskSpaceBox box = TaskSpaceBox::axis_aligned(truth.floor_min + Eigen::Vector3d(0.01, 0.01, -0.03),
                                                         truth.floor_max + Eigen::Vector3d(-0.01, -0.01, 0.3));
     input.roi = RegionOfInterest({}, task_space_box_mask(box, input.camera, input.depth));
@@ -239,9 +245,7 @@ TEST(GdiPlusFrames, ObjectsThinnerThanTheDepthMarginGiveNoGraspOnTheFloor) {
     auto cell = sim::generate_scene(scene, catalog(), seed, {});
     const sim::Frame frame = cell->render_camera("kinect", {true, false, true});
     const FrameTruth truth = FrameTruth::of(*cell, "kinect", frame);
-    PlanInput input;
-    input.camera = truth.camera;
-    input.depth = synth::apply_depth_noise(synth::KinectNoiseConfig{}, frame.depth, truth.camera.intrinsics, seed);
+    PlanInput input = noisy_input(truth, frame, synth::KinectNoiseConfig{}, seed);
     input.roi = sim::task_space_roi(cell->model(), cell->data(), truth.camera);
     const PlanResult result = plan(config, input, seed);
     if (result.grasps.empty() && !result.reason.empty()) ++said_why;
