@@ -117,7 +117,8 @@ class OsmesaRenderer final : public Renderer {
                const RenderRequest& request) override {
     if (camera_id < 0 || camera_id >= model->ncam) throw RenderError("osmesa: no camera " + std::to_string(camera_id));
     make_current();
-    prepare(model);
+    // Only colour images draw shadows (below).
+    prepare(model, request.rgb);
     mjvCamera camera;
     mjv_defaultCamera(&camera);
     camera.type = mjCAMERA_FIXED;
@@ -192,11 +193,15 @@ class OsmesaRenderer final : public Renderer {
     }
   }
 
-  void prepare(const mjModel* model) {
-    if (model == model_) return;
+  // The GPU state is made without the shadow map until an image needs
+  // shadows: the model's 4096 x 4096 map is a 64 MB buffer that llvmpipe
+  // clears, 150 of the 215 ms of a new renderer's first depth frame.
+  void prepare(const mjModel* model, bool shadows) {
+    if (model == model_ && (has_shadows_ || !shadows)) return;
     if (model_) {
       mjr_freeContext(&gl_);
       mjv_freeScene(&scene_);
+      model_ = nullptr;
     }
     // The offscreen buffer must hold the image: MuJoCo sizes it from the
     // model's <global offwidth offheight>.
@@ -207,7 +212,12 @@ class OsmesaRenderer final : public Renderer {
                         std::to_string(width_) + " x " + std::to_string(height_) + " image");
     }
     mjv_makeScene(model, &scene_, 10000);
-    mjr_makeContext(model, &gl_, mjFONTSCALE_100);
+    // A shallow copy of the model's struct (its arrays shared, nothing
+    // written) tells mjr_makeContext the shadow map's size.
+    mjModel sized = *model;
+    if (!shadows) sized.vis.quality.shadowsize = 0;
+    mjr_makeContext(&sized, &gl_, mjFONTSCALE_100);
+    has_shadows_ = shadows;
     mjr_setBuffer(mjFB_OFFSCREEN, &gl_);
     if (gl_.currentBuffer != mjFB_OFFSCREEN) throw RenderError("osmesa: no offscreen framebuffer");
     model_ = model;
@@ -255,6 +265,7 @@ class OsmesaRenderer final : public Renderer {
   std::vector<std::uint8_t> rgb_buffer_;
   std::string description_;
   const mjModel* model_ = nullptr;
+  bool has_shadows_ = false;  ///< gl_ holds the model's shadow map
   mjvScene scene_{};
   mjvOption option_{};
   mjrContext gl_{};

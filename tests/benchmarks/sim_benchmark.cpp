@@ -42,6 +42,17 @@ void BM_DepthFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_DepthFrame)->Unit(benchmark::kMillisecond);
 
+// A new renderer's first frame: the OpenGL context, MuJoCo's per-model GPU
+// state (meshes, textures, the shadow map) and one depth image.
+void BM_FirstDepthFrame(benchmark::State& state) {
+  Cell cell;
+  for (auto _ : state) {
+    auto renderer = sim::make_renderer(sim::RenderBackend::kOsmesa, 640, 480);
+    benchmark::DoNotOptimize(renderer->render(cell.model.get(), cell.data.get(), cell.camera, {true, false, false}));
+  }
+}
+BENCHMARK(BM_FirstDepthFrame)->Unit(benchmark::kMillisecond);
+
 void BM_RenderDepthOnly(benchmark::State& state) {
   Cell cell;
   auto renderer = sim::make_renderer(sim::RenderBackend::kOsmesa, 640, 480);
@@ -156,6 +167,29 @@ void BM_PhysicsTrialPile20(benchmark::State& state) {
       benchmark::Counter(steps * cell->model()->opt.timestep, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PhysicsTrialPile20)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// What each method's run pays before its first attempt: its own copy of a
+// repeat's settled 20-object scene (sim::copy_scene), then its first depth
+// frame (arg 1) or not (arg 0).
+void BM_CopyTrialCell20(benchmark::State& state) {
+  const objects::Catalog catalog = objects::read_catalog(objects::builtin_catalog_path(sim::data_dir()));
+  sim::SceneGenConfig scene;
+  scene.environment = "bin";
+  scene.objects = 20;
+  scene.pool = bench::read_experiment(bench::experiment_path("table1_2_clutter_wood_20")).scene.pool;
+  const sim::TrialCellConfig config;
+  sim::TrialCellConfig awake = config;  // as bench::run_experiments makes a repeat's scene
+  awake.sleep.enabled = false;
+  const auto made = sim::generate_scene(scene, catalog, 1, awake);
+  for (auto _ : state) {
+    auto cell = sim::copy_scene(*made, config);
+    if (state.range(0) == 1) benchmark::DoNotOptimize(cell->capture());
+  }
+  // Most of an mjData is the dual solvers' njmax x njmax matrix, which
+  // MuJoCo 2.2.2 zeroes when it makes one (Newton never uses it).
+  state.counters["mjData_MB"] = double(made->data()->nbuffer) / 1e6;
+}
+BENCHMARK(BM_CopyTrialCell20)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
