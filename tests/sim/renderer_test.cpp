@@ -115,6 +115,39 @@ TEST(Renderer, DepthAloneEqualsDepthWithColour) {
   EXPECT_EQ(cv::norm(alone.depth, all.depth, cv::NORM_INF), 0.0);
 }
 
+// The renderer leaves the shadow map out until a colour image needs it, so
+// colour after depth must be the colour of a fresh renderer, shadow and all.
+TEST(Renderer, ColourAfterDepthFramesHasItsShadows) {
+  // The box lit from the side: its shadow falls on the floor beside it.
+  std::string xml = kBoxModel;
+  const std::string overhead = R"(<light pos="0 0 3" dir="0 0 -1" directional="true"/>)";
+  xml.replace(xml.find(overhead), overhead.size(), R"(<light pos="-2 0 2" dir="1 0 -1" directional="true"/>)");
+  const ModelPtr model = load_model_from_string(xml, "box lit from the side");
+  const DataPtr data = make_data(model.get());
+  set_clip_planes(model.get(), 0.05, 6.0);
+  mj_forward(model.get(), data.get());
+  const int camera = camera_id(model.get(), "kinect");
+  auto fresh = make_renderer(RenderBackend::kOsmesa, 640, 480);
+  const cv::Mat3b first = fresh->render(model.get(), data.get(), camera, {false, true, false}).rgb;
+  auto used = make_renderer(RenderBackend::kOsmesa, 640, 480);
+  const Frame depth = used->render(model.get(), data.get(), camera, {true, false, false});
+  const cv::Mat3b after = used->render(model.get(), data.get(), camera, {false, true, false}).rgb;
+  EXPECT_EQ(cv::norm(first, after, cv::NORM_INF), 0.0);
+  // The floor in the box's shadow (light from -x: the shadow on +x, image
+  // up) is darker than the floor on the other side.
+  const CameraModel K = camera_model(model.get(), data.get(), camera, 640, 480);
+  const auto pixel = [&](double x, double y) {
+    const Eigen::Vector3d p = K.X_world_camera.inverse() * Eigen::Vector3d(x, y, 0.0);
+    return after(static_cast<int>(K.intrinsics.cy + K.intrinsics.fy * p.y() / p.z()),
+                 static_cast<int>(K.intrinsics.cx + K.intrinsics.fx * p.x() / p.z()));
+  };
+  const cv::Vec3b shadow = pixel(0.05 + 0.07, -0.03), lit = pixel(0.05 - 0.09, -0.03);
+  EXPECT_LT(int(shadow[0]) + 30, int(lit[0])) << "shadow " << shadow << ", lit " << lit;
+  // And the depth frame did not change by it.
+  const Frame again = used->render(model.get(), data.get(), camera, {true, false, false});
+  EXPECT_EQ(cv::norm(depth.depth, again.depth, cv::NORM_INF), 0.0);
+}
+
 TEST(Renderer, AFrameKeptByTheCallerIsNotOverwritten) {
   Scene s;
   auto renderer = make_renderer(RenderBackend::kOsmesa, 640, 480);
