@@ -148,15 +148,20 @@ BENCHMARK(BM_PhysicsPile20)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 // experiments' pool dropped into the bin by sim::generate_scene (all inside
 // the bin, settled), the arm at home over the drop box. Argument 1: with
 // sleeping objects (the trials' default), after 2 s for them to fall asleep.
-void BM_PhysicsTrialPile20(benchmark::State& state) {
+// 20 objects of the experiments' pool in the bin, seed 1, made with `config`.
+std::unique_ptr<sim::TrialCell> trial_pile20(const sim::TrialCellConfig& config) {
   const objects::Catalog catalog = objects::read_catalog(objects::builtin_catalog_path(sim::data_dir()));
   sim::SceneGenConfig scene;
   scene.environment = "bin";
   scene.objects = 20;
   scene.pool = bench::read_experiment(bench::experiment_path("table1_2_clutter_wood_20")).scene.pool;
+  return sim::generate_scene(scene, catalog, 1, config);
+}
+
+void BM_PhysicsTrialPile20(benchmark::State& state) {
   sim::TrialCellConfig config;
   config.sleep.enabled = state.range(0) == 1;
-  auto cell = sim::generate_scene(scene, catalog, 1, config);
+  auto cell = trial_pile20(config);
   cell->wait(2.0);
   for (auto _ : state) cell->sim_arm().step();
   const double steps = double(state.iterations());
@@ -172,15 +177,10 @@ BENCHMARK(BM_PhysicsTrialPile20)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 // repeat's settled 20-object scene (sim::copy_scene), then its first depth
 // frame (arg 1) or not (arg 0).
 void BM_CopyTrialCell20(benchmark::State& state) {
-  const objects::Catalog catalog = objects::read_catalog(objects::builtin_catalog_path(sim::data_dir()));
-  sim::SceneGenConfig scene;
-  scene.environment = "bin";
-  scene.objects = 20;
-  scene.pool = bench::read_experiment(bench::experiment_path("table1_2_clutter_wood_20")).scene.pool;
   const sim::TrialCellConfig config;
   sim::TrialCellConfig awake = config;  // as bench::run_experiments makes a repeat's scene
   awake.sleep.enabled = false;
-  const auto made = sim::generate_scene(scene, catalog, 1, awake);
+  const auto made = trial_pile20(awake);
   for (auto _ : state) {
     auto cell = sim::copy_scene(*made, config);
     if (state.range(0) == 1) benchmark::DoNotOptimize(cell->capture());
