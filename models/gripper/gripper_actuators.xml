@@ -4,7 +4,14 @@
      = closed; a closing command aims 0.03 m past closed, so that the force
      limit, not the gain, sets the squeeze) with a stiff gain and a force
      limit of twice the grip force (it moves both fingers: each squeezes with
-     half of it; 2F-85: 20-235 N; default 100 N, binpick changes it per run). The right finger follows through a
+     half of it; 2F-85: 20-235 N; default 100 N, binpick changes it per run) and a
+     velocity term of 50 N s/m (with the two finger joints' 40 each, about 1.2 times
+     critical damping on the fingers' 0.14 kg). MuJoCo 2.2.2's Euler takes an
+     actuator's velocity term explicitly: at the 2 ms step it is stable below about
+     150 N s/m (200, the earlier value, made the open fingers buzz at 0.5 m/s with the
+     force flipping between its limits every step; README, the choices table). Moving
+     the damping into the joints instead (which Euler integrates implicitly, but after
+     the constraint solver) dropped the hold test's cylinder. The right finger follows through a
      joint equality, so the fingers close symmetrically. Pads: friction 1.0
      with priority over the objects, condim 4 (torsional friction 0.005 m: it resists
      the spin of a held object; at 0.01 m MuJoCo 2.2.2 diverged on a light object held
@@ -32,6 +39,6 @@
   </contact>
   <actuator>
     <general name="gripper" joint="finger_left" ctrllimited="true" ctrlrange="0 0.0725" forcelimited="true"
-             forcerange="-200 200" gaintype="fixed" biastype="affine" gainprm="20000" biasprm="0 -20000 -200"/>
+             forcerange="-200 200" gaintype="fixed" biastype="affine" gainprm="20000" biasprm="0 -20000 -50"/>
   </actuator>
 </mujoco>
