@@ -11,8 +11,8 @@
      150 N s/m (200, the earlier value, made the open fingers buzz at 0.5 m/s with the
      force flipping between its limits every step; README, the choices table). Moving
      the damping into the joints instead (which Euler integrates implicitly, but after
-     the constraint solver) dropped the hold test's cylinder. The right finger follows through a
-     joint equality, so the fingers close symmetrically. Pads: friction 1.0
+     the constraint solver) dropped the hold test's cylinder. The right finger
+     follows through a joint equality, so the fingers close symmetrically. Pads: friction 1.0
      with priority over the objects, condim 4 (torsional friction 0.005 m: it resists
      the spin of a held object; at 0.01 m MuJoCo 2.2.2 diverged on a light object held
      at the full squeeze, README, the choices table), stiff solref/solimp so that the

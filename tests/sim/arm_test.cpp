@@ -186,10 +186,11 @@ TEST(Arm, SqueezesWithTheCommandedGripForce) {
 }
 
 // The finger drive is stable at the cell's step: fingers held part open (off
-// their joint limit, as before a grasp) stay still, and a closing ramp at the cell's finger speed (75 mm/s a finger, the
-// trial cell's 150 mm/s opening change) is followed without the force flipping
-// sign. With the earlier velocity term (200 N s/m, explicit in MuJoCo 2.2.2's
-// Euler) the open fingers buzzed at 0.5 m/s and the force flipped every step.
+// their joint limit, as before a grasp) stay still, and a closing ramp at the
+// cell's finger speed (75 mm/s a finger, the trial cell's 150 mm/s opening
+// change) is followed without the force flipping sign. With the earlier
+// velocity term (200 N s/m, explicit in MuJoCo 2.2.2's Euler) the open fingers
+// buzzed at 0.5 m/s and the force flipped every step.
 TEST(Arm, GripperDriveIsStableAtTheStep) {
   ModelPtr model = load_model(data_dir() + "/scenes/hold_test.xml");
   DataPtr data = make_data(model.get());
@@ -199,6 +200,7 @@ TEST(Arm, GripperDriveIsStableAtTheStep) {
   const int dof = model->jnt_dofadr[mj_name2id(model.get(), mjOBJ_JOINT, "finger_left")];
   ASSERT_GE(act, 0);
   sim.command_gripper(0.06, 50.0);
+  const double start = data->ctrl[act];  // the left finger's command, 12.5 mm in
   sim.wait(0.5);
   double open_speed = 0.0;
   sim.wait(0.5, [&] { open_speed = std::max(open_speed, std::abs(data->qvel[dof])); });
@@ -206,9 +208,9 @@ TEST(Arm, GripperDriveIsStableAtTheStep) {
   double ramp_speed = 0.0, last_force = 0.0;
   int flips = 0;
   const double dt = model->opt.timestep;
-  const int steps = static_cast<int>(0.3 / dt);  // 22.5 mm a finger, to 5 mm short of closed, in the air
+  const int steps = static_cast<int>(0.3 / dt);  // 22.5 mm a finger, in the air
   for (int k = 1; k <= steps; ++k) {
-    data->ctrl[act] = 0.0125 + 0.075 * k * dt;
+    data->ctrl[act] = start + 0.075 * k * dt;
     sim.wait(dt);
     ramp_speed = std::max(ramp_speed, std::abs(data->qvel[dof]));
     const double force = data->actuator_force[act];
