@@ -144,10 +144,6 @@ void BM_PhysicsPile20(benchmark::State& state) {
 }
 BENCHMARK(BM_PhysicsPile20)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
-// The same figure for a pile as the trials make it: 20 objects of the
-// experiments' pool dropped into the bin by sim::generate_scene (all inside
-// the bin, settled), the arm at home over the drop box. Argument 1: with
-// sleeping objects (the trials' default), after 2 s for them to fall asleep.
 // 20 objects of the experiments' pool in the bin, seed 1, made with `config`.
 std::unique_ptr<sim::TrialCell> trial_pile20(const sim::TrialCellConfig& config) {
   const objects::Catalog catalog = objects::read_catalog(objects::builtin_catalog_path(sim::data_dir()));
@@ -158,6 +154,10 @@ std::unique_ptr<sim::TrialCell> trial_pile20(const sim::TrialCellConfig& config)
   return sim::generate_scene(scene, catalog, 1, config);
 }
 
+// The same figure for a pile as the trials make it: 20 objects of the
+// experiments' pool dropped into the bin by sim::generate_scene (all inside
+// the bin, settled), the arm at home over the drop box. Argument 1: with
+// sleeping objects (the trials' default), after 2 s for them to fall asleep.
 void BM_PhysicsTrialPile20(benchmark::State& state) {
   sim::TrialCellConfig config;
   config.sleep.enabled = state.range(0) == 1;
