@@ -29,7 +29,7 @@ binpick_add_test(io_tests
   LIBS binpick::io binpick::synthetic opencv_imgcodecs)
 
 binpick_add_test(sim_tests
-  SOURCES sim/renderer_test.cpp sim/cell_test.cpp sim/arm_test.cpp sim/settle_test.cpp sim/trial_test.cpp
+  SOURCES sim/renderer_test.cpp sim/cell_test.cpp sim/arm_test.cpp sim/settle_test.cpp sim/trial_test.cpp sim/release_test.cpp
           sim/sleep_test.cpp sim/oracle_test.cpp sim/box_prefilter_test.cpp
   LIBS binpick::sim binpick::experiments binpick::driver opencv_imgproc)
 

@@ -16,12 +16,19 @@
      with priority over the objects, condim 4 (torsional friction 0.005 m: it resists
      the spin of a held object; at 0.01 m MuJoCo 2.2.2 diverged on a light object held
      at the full squeeze, README, the choices table), stiff solref/solimp so that the
-     pads do not sink. -->
+     pads do not sink. The gripper's other geoms (coupling, palm, finger links) take
+     the same stiff solref/solimp, with solmix="1000" so that theirs, not the object's
+     default, sets a contact's stiffness (friction stays the larger of the two):
+     MuJoCo's contact softness scales with the bodies' effective mass, and at the
+     default 0.02 s a link closing on a light object under the drive's force sank
+     into it and carried it impaled through the release (README, the choices table,
+     "The gripper's links"). -->
 <mujoco>
   <default>
     <default class="gripper">
       <joint armature="0.01" damping="40" limited="true"/>
-      <geom contype="1" conaffinity="1" group="2" mass="0.05" friction="0.8 0.005 0.0001"/>
+      <geom contype="1" conaffinity="1" group="2" mass="0.05" friction="0.8 0.005 0.0001"
+            solref="0.004 1" solimp="0.95 0.99 0.001" solmix="1000"/>
       <default class="pad">
         <geom type="capsule" size="0.004" friction="1.0 0.005 0.0001" priority="1" condim="4"
               solref="0.004 1" solimp="0.95 0.99 0.001" rgba="0.1 0.1 0.1 1" mass="0.005"/>

@@ -326,11 +326,18 @@ AttemptRecord run_attempt(Cell& cell, const AttemptPlan& attempt_plan, const Att
   // is the drop box's business, not the grasp's (one that bounces off the
   // box's rim onto the ground is out of play too), and the reason says so.
   // Not picked: one that falls back into the task-space, or stays in the
-  // opened fingers.
+  // opened fingers. One that stays is what an operator sees in the gripper
+  // at home (a real cell: the object detection, or the camera): the attempt
+  // failed, the operator takes it out of the fingers and out of the cell,
+  // and no attempt is made with it attached.
   for (const auto& v : cell.referee->objects()) {
     if (v.name != r.object) continue;
     if (v.in_task_space) return finish(Outcome::kDroppedOutside, "let go over the drop box, it fell back into the task-space");
-    if (v.in_gripper) return finish(Outcome::kDroppedOutside, "let go over the drop box, it stayed in the opened fingers");
+    if (v.in_gripper) {
+      cell.referee->take_out(r.object);
+      return finish(Outcome::kDroppedOutside,
+                    "let go over the drop box, it stayed in the opened fingers (taken out of the cell by hand)");
+    }
     const bool in_box = v.in_drop_box;
     cell.referee->take_out(r.object);
     return finish(Outcome::kSuccess, in_box ? "" : std::string(kLandedOutside));

@@ -53,7 +53,8 @@ class FakeCell : public DepthSource, public Arm, public Gripper, public Referee 
   Eigen::Isometry3d tcp() const override { return tcp_; }
   // Gripper
   void open(double o) override {
-    if (holding_) dropped_.push_back(held_);  // released (over the drop box: the fake arm is always there)
+    if (holding_ && sticky) stuck_ = held_;  // stays in the opened fingers
+    else if (holding_) dropped_.push_back(held_);  // released (over the drop box: the fake arm is always there)
     opening_ = o;
     holding_ = false;
   }
@@ -85,13 +86,17 @@ class FakeCell : public DepthSource, public Arm, public Gripper, public Referee 
       v.push_back({n, landing == Landing::kTaskSpace, landing == Landing::kBox, false, true});
     for (const auto& n : knocked_) v.push_back({n, false, false, false, true});
     if (holding_) v.push_back({held_, false, false, true, true});
+    if (!stuck_.empty()) v.push_back({stuck_, false, false, true, true});
     return v;
   }
   std::string object_near(const Eigen::Vector3d&) const override { return present_.empty() ? "" : present_.back(); }
   void wait(double) override {}
   std::string failure() override { return ""; }
   double time_s() const override { return 0.0; }
-  void take_out(const std::string& object) override { taken_out.push_back(object); }
+  void take_out(const std::string& object) override {
+    taken_out.push_back(object);
+    if (object == stuck_) stuck_.clear();
+  }
 
   Cell cell() {
     Cell c;
@@ -108,6 +113,7 @@ class FakeCell : public DepthSource, public Arm, public Gripper, public Referee 
   bool reach = true;
   bool hit_floor = false;
   bool knock = false;
+  bool sticky = false;  // a held object stays in the opened fingers
   std::vector<std::string> taken_out;
   std::vector<bool> script;
   int captures = 0, moves = 0, closes = 0;
@@ -117,7 +123,7 @@ class FakeCell : public DepthSource, public Arm, public Gripper, public Referee 
   Eigen::Isometry3d tcp_ = Eigen::Isometry3d::Identity();
   double opening_ = 0.085;
   bool holding_ = false;
-  std::string held_;
+  std::string held_, stuck_;
   std::vector<std::string> present_, dropped_, knocked_;
 };
 
@@ -193,6 +199,28 @@ TEST(Attempt, ANeighbourPushedOutOfTheTaskSpaceIsKnockedOut) {
   EXPECT_EQ(r.outcome, Outcome::kSuccess) << r.reason;
   EXPECT_EQ(r.knocked_out, 1);
   EXPECT_EQ(r.remaining, 1);
+}
+
+// An object that stays in the opened fingers is not picked: the operator
+// takes it out of the gripper and of the cell, and the next attempt starts
+// with the gripper empty.
+TEST(Attempt, AnObjectLeftInTheOpenedFingersFailsAndIsTakenOutByHand) {
+  FakeCell fake(2);
+  fake.sticky = true;
+  Cell cell = fake.cell();
+  const AttemptRecord r = run_attempt(cell, gdi_plan(), {}, 1);
+  EXPECT_EQ(r.outcome, Outcome::kDroppedOutside) << r.reason;
+  EXPECT_NE(r.reason.find("stayed in the opened fingers"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.object, "object_1");
+  EXPECT_EQ(fake.taken_out, std::vector<std::string>{"object_1"});
+  EXPECT_EQ(r.remaining, 1);
+  EXPECT_EQ(r.knocked_out, 0);
+  for (const auto& v : fake.objects()) EXPECT_FALSE(v.in_gripper) << v.name;
+  fake.sticky = false;
+  const AttemptRecord next = run_attempt(cell, gdi_plan(), {}, 2);
+  EXPECT_EQ(next.outcome, Outcome::kSuccess) << next.reason;
+  EXPECT_EQ(next.object, "object_0");
+  EXPECT_EQ(next.remaining, 0);
 }
 
 // Let go over the drop box is picked, wherever it lands out of play (the

@@ -72,8 +72,10 @@ class Referee {
   /// Simulated (or wall) time now [s].
   virtual double time_s() const = 0;
   /// A picked object leaves the cell for good (the drop box is emptied, as
-  /// on a real cell between picks): the simulation takes it out of the
-  /// physics; a real cell's referee does nothing.
+  /// on a real cell between picks), and so does one that stayed in the
+  /// opened fingers (an operator takes it out of the gripper): the
+  /// simulation takes it out of the physics; a real cell's referee does
+  /// nothing.
   virtual void take_out(const std::string& object) { (void)object; }
 };
 
