@@ -3,9 +3,11 @@
 // lift and a fast sideways move.
 #include "binpick/sim/arm.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -219,6 +221,32 @@ TEST(Arm, GripperDriveIsStableAtTheStep) {
   }
   EXPECT_LT(ramp_speed, 0.09) << "a finger on the 75 mm/s ramp (m/s)";
   EXPECT_EQ(flips, 0) << "the drive's force changed sign on the ramp";
+}
+
+// Each finger's pad is a row of capsules along the finger (MuJoCo 2.2.2's
+// box-box contact has bugs); they overlap, so the pad's face has no groove:
+// with two capsules 15 mm apart, the 7 mm groove between them was a ledge a
+// screwdriver's shaft rested on after the fingers opened (table1_2, repeat 6).
+TEST(Gripper, ThePadsOfAFingerLeaveNoGrooveBetweenThem) {
+  ModelPtr model = load_model(data_dir() + "/scenes/hold_test.xml");
+  const mjModel* m = model.get();
+  for (const char* finger : {"finger_left", "finger_right"}) {
+    const int body = mj_name2id(m, mjOBJ_BODY, finger);
+    ASSERT_GE(body, 0);
+    std::vector<std::pair<double, double>> pads;  // (position along the finger, radius)
+    for (int g = 0; g < m->ngeom; ++g) {
+      const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+      if (m->geom_bodyid[g] == body && name && std::string(name).find("_pad_") != std::string::npos) {
+        ASSERT_EQ(m->geom_type[g], mjGEOM_CAPSULE) << name;
+        pads.emplace_back(m->geom_pos[3 * g + 2], m->geom_size[3 * g]);
+      }
+    }
+    ASSERT_GE(pads.size(), 2u) << finger;
+    std::sort(pads.begin(), pads.end());
+    for (std::size_t i = 1; i < pads.size(); ++i)
+      EXPECT_LT(pads[i].first - pads[i - 1].first - pads[i].second - pads[i - 1].second, 0.0)
+          << finger << ": a groove between pads " << i - 1 << " and " << i << " (m)";
+  }
 }
 
 TEST(ArmHold, Box) { hold("hold_box", 0.03, 60.0); }
