@@ -15,7 +15,7 @@ binpick=$PWD/build/src/binpick
 work=$(mktemp -d /tmp/binpick_scaling.XXXXXX)
 trap 'tools/slurm_local.sh stop "$work/cluster"; rm -rf "$work"' EXIT
 mkdir -p "$out"
-sweep=(sweep --experiment table1_1_clutter_red_11 --experiment table2_3_separated_red_15 --quick
+sweep=(sweep --experiment table1_1_clutter_red_11 --experiment table2_3_separated_red_8 --quick
        --repeats "$repeats" --planner gdi_share --planner oracle)
 now() { date +%s.%N; }
 calc() { awk "BEGIN { printf \"%.${2:-1}f\", $1 }"; }

@@ -1,12 +1,21 @@
-# Table II row 3: separated in the red bin, 15 objects (Pharswan et al., Table II).
-name: table2_3_separated_red_15
-title: "Table II row 3: separated in the red bin, 15 objects"
+# Table II row 3: separated in the red bin, 8 objects (the paper's
+# 15, Pharswan et al., Table II, do not stand a finger apart on the cell's floor).
+name: table2_3_separated_red_8
+title: "Table II row 3: separated in the red bin, 8 objects (the paper: 15)"
 table: II
 label: Seperated(Red)
 environment: bin
 arrangement: separated
-objects: 15
-planners: [gdi_max, gdi_share, gdi_share_noise_free, gdi_share_true_segmentation, oracle, gdi_share_memory, oracle_memory, gdi_plus]   # both readings of equation 2, one without the noise, one on the true segmentation, the cell's ceiling, two with a failure memory (results/gap.md), and GDI+ (README: "GDI+")
+objects: 8
+# Separated: every object's footprint at least 32 mm from every other and
+# from the task-space's edges once settled (a finger, 12 mm, and the paper's
+# 2 cm clearance beside it). 15, 12 or 10 pool objects do not fit that on the
+# 0.40 x 0.60 m floor; 9 do in 9 of 10 scenes, 8 in every one (README: the
+# choices table, "Separated scenes").
+separation: strict
+min_gap_m: 0.032
+wall_gap_m: 0.032
+planners: [gdi_max, gdi_share, gdi_share_noise_free, gdi_share_true_segmentation, oracle, gdi_share_memory, oracle_memory, gdi_share_failure_cap, gdi_plus]   # both readings of equation 2, one without the noise, one on the true segmentation, the cell's ceiling, two with a failure memory, one under the failure-cap protocol (results/gap.md), and GDI+ (README: "GDI+")
 seed: 203
 paper: {not: 15, op: 14, mt: 16, alpha: 93.33, beta: 93.75}
 k: {per_object: true}         # the paper: K = the objects present when separated
@@ -23,7 +32,7 @@ pool:
   names: [water_bottle, soap_bar, toothbrush_pack, dry_erase_eraser, bottle_brush, flashlight,
           baseball, light_bulb, deodorant_stick, foil_roll, brush, stapler, banana, spray_can,
           screwdriver, toy_car]
-limits: {max_attempts: 0, max_consecutive_failures: 5}   # 0: 2 x objects + 2
+limits: {protocol: paper, max_attempts: 0, max_consecutive_failures: 5}   # paper: until cleared, every cluster ranked, 0: 3 x objects trials; 5 plans in a row with nothing to execute end a run
 plan:
   # The paper's parameters: l_v 30 px, depth margin 0.025 m, camera at 1.3 m
   # (the cell's Kinect). Fingertips at most 40 mm below the palm point (the

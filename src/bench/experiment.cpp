@@ -92,6 +92,7 @@ nlohmann::json Experiment::to_json() const {
   j["arrangement"] = sim::to_string(scene.arrangement);
   j["objects"] = scene.objects;
   if (scene.arrangement == sim::Arrangement::kSeparated) {  // clutter does not use them
+    j["separation"] = sim::to_string(scene.separation);
     j["min_gap_m"] = scene.min_gap_m;
     j["wall_gap_m"] = scene.wall_gap_m;
   }
@@ -112,7 +113,8 @@ nlohmann::json Experiment::to_json() const {
   j["seed"] = seed;
   if (paper) j["paper"] = {{"not", paper->not_}, {"op", paper->op}, {"mt", paper->mt}, {"alpha", paper->alpha_pct}, {"beta", paper->beta_pct}};
   j["k"] = k.per_object ? nlohmann::json{{"per_object", true}} : nlohmann::json{{"min", k.k_min}, {"max", k.k_max}};
-  j["limits"] = {{"max_attempts", limits.max_attempts},
+  j["limits"] = {{"protocol", trial::to_string(limits.protocol)},
+                 {"max_attempts", limits.max_attempts},
                  {"max_consecutive_failures", limits.max_consecutive_failures},
                  {"count_unexecuted", limits.count_unexecuted}};
   j["attempt"] = {{"approach_height_m", attempt.approach_height_m}, {"lift_height_m", attempt.lift_height_m},
@@ -136,7 +138,7 @@ Experiment parse_experiment(const YAML::Node& root, const std::string& path, con
                             bool copy) {
   std::set<std::string> keys = {"name",  "title", "table", "label",     "environment", "arrangement", "objects",
                                 "planners", "repeats", "seed", "paper", "k", "pool", "limits", "attempt", "sleep",
-                                "plan", "min_gap_m", "wall_gap_m", "drop_spread", "keep_first"};
+                                "plan", "separation", "min_gap_m", "wall_gap_m", "drop_spread", "keep_first"};
   if (copy) keys.insert({"source", "grid"});
   check_keys(path, "", root, keys);
   Experiment e;
@@ -171,6 +173,14 @@ Experiment parse_experiment(const YAML::Node& root, const std::string& path, con
     else fail(path, "arrangement", root["arrangement"], "expected clutter or separated, got '" + a + "'");
   }
   optional_field(root, "objects", e.scene.objects, [&](const YAML::Node& n) { return to_int(path, "objects", n); });
+  if (root["separation"]) {
+    const std::string v = to_string_value(path, "separation", root["separation"]);
+    if (v == "strict") e.scene.separation = sim::Separation::kStrict;
+    else if (v == "crowded") e.scene.separation = sim::Separation::kCrowded;
+    else fail(path, "separation", root["separation"], "expected strict or crowded, got '" + v + "'");
+  } else if (copy) {
+    e.scene.separation = sim::Separation::kCrowded;  // a sweep's copy from before the strict rule
+  }
   optional_field(root, "min_gap_m", e.scene.min_gap_m, [&](const YAML::Node& n) { return to_double(path, "min_gap_m", n); });
   optional_field(root, "wall_gap_m", e.scene.wall_gap_m, [&](const YAML::Node& n) { return to_double(path, "wall_gap_m", n); });
   if (root["planners"]) {
@@ -218,7 +228,15 @@ Experiment parse_experiment(const YAML::Node& root, const std::string& path, con
                    [&](const YAML::Node& n) { return to_double(path, "pool.min_smallest_dimension_m", n); });
   }
   if (const YAML::Node l = root["limits"]) {
-    check_keys(path, "limits", l, {"max_attempts", "max_consecutive_failures", "count_unexecuted"});
+    check_keys(path, "limits", l, {"protocol", "max_attempts", "max_consecutive_failures", "count_unexecuted"});
+    if (l["protocol"]) {
+      const std::string v = to_string_value(path, "limits.protocol", l["protocol"]);
+      const std::optional<trial::Protocol> p = trial::protocol_from_string(v);
+      if (!p) fail(path, "limits.protocol", l["protocol"], "expected paper or failure_cap, got '" + v + "'");
+      e.limits.protocol = *p;
+    } else if (copy) {
+      e.limits.protocol = trial::Protocol::kFailureCap;  // a sweep's copy from before the protocols were named
+    }
     optional_field(l, "max_attempts", e.limits.max_attempts, [&](const YAML::Node& n) { return to_int(path, "limits.max_attempts", n); });
     optional_field(l, "max_consecutive_failures", e.limits.max_consecutive_failures,
                    [&](const YAML::Node& n) { return to_int(path, "limits.max_consecutive_failures", n); });
@@ -427,6 +445,9 @@ RunConfig run_config(const Experiment& e, const trial::Method& method, std::uint
   rc.k = e.k;
   rc.attempt = method.configure(e.attempt);
   rc.limits = e.limits;
+  if (method.protocol) rc.limits.protocol = *method.protocol;
+  // The paper ranks every cluster; the failure cap offered the top 5.
+  if (rc.limits.protocol == trial::Protocol::kPaper) rc.plan.top_n = 100;
   rc.memory = method.memory;
   // The planner's own stream: the same for a planner whatever others run.
   rc.seed = detail::derive_seed(seed, method.stream());
@@ -531,6 +552,7 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
         cell_config.sleep = e.sleep;
         if (job.planner.noise_free) cell_config.noise.model = synth::NoiseModel::kNone;
         std::unique_ptr<sim::TrialCell> cell = make_cell(job, cell_config);
+        const sim::SceneSeparation layout = sim::measure_separation(*cell);
         if (options.on_cell) options.on_cell(job, *cell);
         const RunConfig rc = run_config(e, job.planner, job.scene_seed);
         trial::Cell c = cell->cell();
@@ -563,6 +585,7 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
         if (options.on_first_plan && job.repeat == 0)
           first = [&](const DepthFrame& f, const PlanResult& p) { options.on_first_plan(job, f, p); };
         run = run_clear(c, rc, on_attempt, first);
+        run.layout = {layout.min_gap_m, layout.median_gap_m, layout.min_wall_m};
       } catch (const std::exception& x) {
         run = RunRecord{};
         run.end = RunEnd::kError;

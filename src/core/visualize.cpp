@@ -124,8 +124,10 @@ void draw_rect(cv::Mat3b& img, const View& v, const GripperRect& rect, const cv:
 }
 
 void draw_ranked(cv::Mat3b& img, const View& v, const PlanResult& result) {
-  // Lowest rank last, so rank 1 is on top.
+  // The top 5, as the paper shows them (a plan may rank every cluster);
+  // lowest rank first, so rank 1 is on top.
   for (auto it = result.grasps.rbegin(); it != result.grasps.rend(); ++it) {
+    if (it->rank > 5) continue;
     const cv::Scalar colour = it->rank == 1 ? kGreen : kYellow;
     draw_rect(img, v, it->gdi.rect, colour, it->rank == 1 ? 3 : 2);
     const auto corners = it->gdi.rect.corners();

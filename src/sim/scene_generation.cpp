@@ -5,6 +5,8 @@
 #include <numeric>
 #include <sstream>
 
+#include <opencv2/imgproc.hpp>
+
 #include "binpick/objects/mesh.hpp"
 #include "binpick/sim/trial_cell.hpp"
 #include "core/rng.hpp"
@@ -48,6 +50,9 @@ Eigen::Quaterniond yaw(double angle) { return Eigen::Quaterniond(Eigen::AngleAxi
 // (0.45, 0), 0.4 x 0.6 m (the bin's inner floor, the table's area).
 Eigen::Vector2d half_extent(const std::string&) { return Eigen::Vector2d(0.2, 0.3); }
 const Eigen::Vector2d kCentre(0.45, 0.0);
+// How much nearer than their gap strict separated objects may settle (they
+// are placed by their footprint rectangles, 2 mm larger than the meshes).
+constexpr double kSettleSlack_m = 0.003;
 
 struct Placed {
   Eigen::Vector3d p;
@@ -99,7 +104,7 @@ bool inside(const Rect& r, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi)
 // then, as in the paper's "placed separately in random pose, even sometimes
 // in overlapping situations".
 void place_separated(std::vector<ObjectPlacement>& objs, const std::vector<Footprint>& fp, const Eigen::Vector2d& half,
-                     double min_gap, double wall_gap, detail::Rng& rng) {
+                     double min_gap, double wall_gap, bool strict, detail::Rng& rng) {
   const Eigen::Vector2d lo = kCentre - half + Eigen::Vector2d::Constant(wall_gap);
   const Eigen::Vector2d hi = kCentre + half - Eigen::Vector2d::Constant(wall_gap);
   // One try at placing them all, each footprint scaled and grown by half
@@ -114,7 +119,7 @@ void place_separated(std::vector<ObjectPlacement>& objs, const std::vector<Footp
     std::vector<Rect> placed;
     for (const std::size_t i : order) {
       bool found = false;
-      for (int tries = 0; tries < 400 && !found; ++tries) {
+      for (int tries = 0; tries < (strict ? 3000 : 400) && !found; ++tries) {
         const Eigen::Vector2d c(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()));
         const double yaw_rad = rng.uniform(0, 2 * M_PI);
         const Rect r = footprint_rect(fp[i], c, yaw_rad, scale, 0.5 * gap);
@@ -131,6 +136,15 @@ void place_separated(std::vector<ObjectPlacement>& objs, const std::vector<Footp
     }
     return true;
   };
+  if (strict) {
+    for (int round = 0; round < 50; ++round)
+      if (place_all(1.0, min_gap)) return;
+    std::ostringstream why;
+    why << "cannot stand " << objs.size() << " objects " << std::lround(1000 * min_gap) << " mm apart and "
+        << std::lround(1000 * wall_gap) << " mm inside the edges in the " << std::lround(200 * half.x()) << " x "
+        << std::lround(200 * half.y()) << " cm task-space (50 tries; fewer objects, or separation: crowded)";
+    throw SceneError(why.str());
+  }
   if (min_gap > 0)
     for (const double gap : {min_gap, 0.5 * min_gap, 0.25 * min_gap})
       for (int round = 0; round < 4; ++round)
@@ -205,6 +219,7 @@ void drop_clutter(TrialCell& cell, const std::vector<Footprint>& fp, const Eigen
 }  // namespace
 
 const char* to_string(Arrangement a) { return a == Arrangement::kClutter ? "clutter" : "separated"; }
+const char* to_string(Separation s) { return s == Separation::kStrict ? "strict" : "crowded"; }
 
 void SceneGenConfig::validate() const {
   if (environment != "bin" && environment != "table")
@@ -272,7 +287,8 @@ std::unique_ptr<TrialCell> generate_once(const SceneGenConfig& config, const obj
   if (config.arrangement == Arrangement::kClutter) {
     for (std::size_t i = 0; i < spec.objects.size(); ++i) spec.objects[i].position_m = parking(i);
   } else {
-    place_separated(spec.objects, fp, half, config.min_gap_m, config.wall_gap_m, rng);
+    place_separated(spec.objects, fp, half, config.min_gap_m, config.wall_gap_m,
+                    config.separation == Separation::kStrict, rng);
   }
 
   TrialCellConfig cc = cell_config;
@@ -311,6 +327,20 @@ std::unique_ptr<TrialCell> generate_once(const SceneGenConfig& config, const obj
 
   // Checks before a run.
   mj_forward(m, d);
+  if (config.arrangement == Arrangement::kSeparated && config.separation == Separation::kStrict) {
+    // Placed by their footprint rectangles (which hold the meshes); what
+    // settling moved them is allowed up to kSettleSlack_m.
+    const SceneSeparation sep = measure_separation(*cell);
+    std::ostringstream why;
+    why.setf(std::ios::fixed);
+    why.precision(1);
+    if (sep.min_gap_m < config.min_gap_m - kSettleSlack_m)
+      why << "settled " << 1000 * sep.min_gap_m << " mm apart, under the " << 1000 * config.min_gap_m << " mm gap";
+    else if (sep.min_wall_m < config.wall_gap_m - kSettleSlack_m)
+      why << "settled " << 1000 * sep.min_wall_m << " mm from an edge, under the " << 1000 * config.wall_gap_m
+          << " mm wall gap";
+    if (!why.str().empty()) throw SceneError(why.str());
+  }
   if (const std::string inside = cell->penetrations(0.005); !inside.empty())
     throw SceneError("objects start inside each other: " + inside);
   if (d->ncon > m->nconmax * 3 / 4)
@@ -351,6 +381,83 @@ std::unique_ptr<TrialCell> copy_scene(const TrialCell& scene, const TrialCellCon
   auto cell = std::make_unique<TrialCell>(scene, cc);
   cell->set_sleep(cell_config.sleep);
   return cell;
+}
+
+}  // namespace binpick::sim
+
+namespace binpick::sim {
+namespace {
+
+double segment_distance(const cv::Point2d& p, const cv::Point2d& a, const cv::Point2d& b) {
+  const cv::Point2d ab = b - a;
+  const double len2 = ab.dot(ab);
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  const cv::Point2d d = p - (a + t * ab);
+  return std::sqrt(d.dot(d));
+}
+
+// The distance between two convex polygons; 0 where they overlap.
+double polygon_gap(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b) {
+  std::vector<cv::Point2f> both;
+  if (cv::intersectConvexConvex(a, b, both) > 0) return 0.0;
+  double gap = std::numeric_limits<double>::infinity();
+  for (int pass = 0; pass < 2; ++pass) {
+    const auto& p = pass ? b : a;
+    const auto& q = pass ? a : b;
+    for (const cv::Point2f& v : p)
+      for (std::size_t k = 0; k < q.size(); ++k) gap = std::min(gap, segment_distance(v, q[k], q[(k + 1) % q.size()]));
+  }
+  return gap;
+}
+
+}  // namespace
+
+SceneSeparation measure_separation(const TrialCell& cell) {
+  const mjModel* m = cell.model();
+  const mjData* d = cell.data();
+  const std::vector<trial::ObjectView> views = cell.objects();
+  std::vector<std::vector<cv::Point2f>> points(views.size());  // metres: float's 7 digits are 0.1 um here
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int o = cell.geom_object(g);
+    if (o < 0 || m->geom_type[g] != mjGEOM_MESH || !views[static_cast<std::size_t>(o)].in_task_space) continue;
+    const int mesh = m->geom_dataid[g];
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->geom_xmat + 9 * g);
+    const Eigen::Map<const Eigen::Vector3d> t(d->geom_xpos + 3 * g);
+    for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
+      const float* x = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + v);
+      const Eigen::Vector3d w = t + R * Eigen::Vector3d(x[0], x[1], x[2]);
+      points[static_cast<std::size_t>(o)].emplace_back(static_cast<float>(w.x()), static_cast<float>(w.y()));
+    }
+  }
+  std::vector<std::vector<cv::Point2f>> hulls;
+  for (const auto& p : points) {
+    if (p.empty()) continue;
+    hulls.emplace_back();
+    cv::convexHull(p, hulls.back());
+  }
+  SceneSeparation s;
+  s.objects = static_cast<int>(hulls.size());
+  if (hulls.empty()) return s;
+  const trial::Workspace& ws = cell.workspace();
+  s.min_wall_m = std::numeric_limits<double>::infinity();
+  for (const auto& h : hulls)
+    for (const cv::Point2f& v : h) {
+      const Eigen::Vector2d off = (Eigen::Vector2d(v.x, v.y) - ws.task_centre_m.head<2>()).cwiseAbs();
+      s.min_wall_m = std::min(s.min_wall_m, (ws.task_half_extent_m - off).minCoeff());
+    }
+  if (hulls.size() < 2) return s;
+  std::vector<double> nearest(hulls.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < hulls.size(); ++i)
+    for (std::size_t j = i + 1; j < hulls.size(); ++j) {
+      const double g = polygon_gap(hulls[i], hulls[j]);
+      nearest[i] = std::min(nearest[i], g);
+      nearest[j] = std::min(nearest[j], g);
+    }
+  std::sort(nearest.begin(), nearest.end());
+  s.min_gap_m = nearest.front();
+  const std::size_t n = nearest.size();
+  s.median_gap_m = n % 2 ? nearest[n / 2] : 0.5 * (nearest[n / 2 - 1] + nearest[n / 2]);
+  return s;
 }
 
 }  // namespace binpick::sim

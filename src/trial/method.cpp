@@ -71,6 +71,13 @@ std::vector<Method> all_methods() {
   share_memory.memory = memory;
   share_memory.description = "gdi_share with a failure memory (" + memory.text() + ")";
   out.push_back(share_memory);
+  Method share_capped = share;
+  share_capped.name = "gdi_share_failure_cap";
+  share_capped.protocol = Protocol::kFailureCap;
+  share_capped.description =
+      "gdi_share under binpick's first protocol: the top 5 ranked, at most 2 x objects + 2 trials, stopped after 5 "
+      "failures in a row";
+  out.push_back(share_capped);
   Method oracle;
   oracle.name = "oracle";
   oracle.oracle = true;

@@ -74,9 +74,18 @@ std::vector<Outcome> all_outcomes() {
   return outcomes;
 }
 
+const char* to_string(Protocol protocol) { return protocol == Protocol::kPaper ? "paper" : "failure_cap"; }
+
+std::optional<Protocol> protocol_from_string(const std::string& name) {
+  if (name == "paper") return Protocol::kPaper;
+  if (name == "failure_cap") return Protocol::kFailureCap;
+  return std::nullopt;
+}
+
 int RunLimits::attempt_cap(int objects) const {
   if (max_attempts > 0) return max_attempts;
-  return 2 * std::max(objects, 0) + 2;
+  const int n = std::max(objects, 0);
+  return protocol == Protocol::kPaper ? 3 * n : 2 * n + 2;
 }
 
 void RunLimits::validate() const {

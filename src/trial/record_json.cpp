@@ -138,12 +138,17 @@ json run_record_json(const RunRecord& run) {
           {"scene_seed", run.scene_seed},
           {"objects", run.objects},
           {"limits",
-           {{"max_attempts", run.limits.max_attempts},
+           {{"protocol", to_string(run.limits.protocol)},
+            {"max_attempts", run.limits.max_attempts},
             {"max_consecutive_failures", run.limits.max_consecutive_failures},
             {"count_unexecuted", run.limits.count_unexecuted}}},
           {"end", to_string(run.end)},
           {"error", run.error},
           {"object_names", run.object_names},
+          {"layout",
+           {{"min_gap_m", number(run.layout.min_gap_m)},
+            {"median_gap_m", number(run.layout.median_gap_m)},
+            {"min_wall_m", number(run.layout.min_wall_m)}}},
           {"wall_s", number(run.wall_s)},
           {"attempts", attempts}};
 }
@@ -156,6 +161,14 @@ RunRecord run_record_from_json(const json& j) {
   run.scene_seed = get_u64(j, "scene_seed");
   run.objects = static_cast<int>(get_int(j, "objects"));
   const json& l = field(j, "limits");
+  // Records from before the protocols were named ran the failure cap.
+  run.limits.protocol = Protocol::kFailureCap;
+  if (l.contains("protocol")) {
+    const std::string name = get_string(l, "protocol");
+    const std::optional<Protocol> p = protocol_from_string(name);
+    if (!p) bad("limits.protocol", "expected paper or failure_cap, got '" + name + "'");
+    run.limits.protocol = *p;
+  }
   run.limits.max_attempts = static_cast<int>(get_int(l, "max_attempts"));
   run.limits.max_consecutive_failures = static_cast<int>(get_int(l, "max_consecutive_failures"));
   run.limits.count_unexecuted = get_bool(l, "count_unexecuted");
@@ -166,6 +179,12 @@ RunRecord run_record_from_json(const json& j) {
   for (const json& n : names) {
     if (!n.is_string()) bad("object_names", "expected a list of names");
     run.object_names.push_back(n.get<std::string>());
+  }
+  if (j.contains("layout")) {  // records from before it have none: NaN
+    const json& layout = field(j, "layout");
+    run.layout.min_gap_m = get_double(layout, "min_gap_m");
+    run.layout.median_gap_m = get_double(layout, "median_gap_m");
+    run.layout.min_wall_m = get_double(layout, "min_wall_m");
   }
   run.wall_s = get_double(j, "wall_s");
   const json& attempts = field(j, "attempts");

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <locale>
 #include <map>
 #include <set>
@@ -207,6 +208,7 @@ const std::vector<std::string> kTable12Order = {"gdi",
                                                 "gdi_share_noise_free",
                                                 "gdi_share_true_segmentation",
                                                 "gdi_share_memory",
+                                                "gdi_share_failure_cap",
                                                 "gdi_plus",
                                                 "oracle",
                                                 "oracle_memory",
@@ -225,6 +227,7 @@ const std::vector<std::string> kTable3Order = {"random",
                                                "gdi_share_noise_free",
                                                "gdi_share_true_segmentation",
                                                "gdi_share_memory",
+                                               "gdi_share_failure_cap",
                                                "gdi_plus",
                                                "oracle",
                                                "oracle_memory"};
@@ -472,6 +475,107 @@ std::string failure_table(const std::vector<ExperimentSummaryInput>& experiments
          "picked).\n";
 }
 
+// How each planner's trials went, beyond alpha and beta: the first trial,
+// GSR, failed trials that left the scene as it was, failed trials on the
+// previous failed trial's object, and why runs ended.
+std::string trials_table(const std::vector<ExperimentSummaryInput>& experiments) {
+  MdTable t({"Experiment", "Planner", "runs", "first trial (%)", "GSR (%)", "rank 1 (%)", "rank 2+ (%)",
+             "failed, moved nothing (%)", "failed again on the same object (%)", "cleared", "trial cap",
+             "failure cap", "no executable grasp", "error"},
+            {false, false, true, true, true, true, true, true, true, true, true, true, true, true});
+  const auto pct = [](int n, int of) { return of > 0 ? fixed(100.0 * n / of, 0) + " (" + std::to_string(n) + "/" + std::to_string(of) + ")" : std::string(kDash); };
+  for (const auto& e : experiments) {
+    std::vector<std::string> seen;
+    for (const auto& run : e.runs) add_unique(seen, run.planner);
+    for (const auto& planner : ordered_planners(seen, kTable3Order)) {
+      int runs = 0, first = 0, first_ok = 0, trials = 0, successes = 0, failed = 0, still = 0, still_of = 0, again = 0;
+      int top = 0, top_ok = 0, lower = 0, lower_ok = 0;  // trials at rank 1, and at a lower rank
+      std::map<RunEnd, int> ends;
+      for (const auto& run : e.runs) {
+        if (run.planner != planner) continue;
+        ++runs;
+        ++ends[run.end];
+        bool seen_trial = false;
+        const AttemptRecord* last_failed = nullptr;  // the previous trial, when it failed
+        for (const auto& a : run.attempts) {
+          if (!run.limits.is_trial(a)) continue;
+          ++trials;
+          successes += a.success();
+          (a.rank <= 1 ? top : lower) += 1;
+          (a.rank <= 1 ? top_ok : lower_ok) += a.success();
+          if (!seen_trial) {
+            ++first;
+            first_ok += a.success();
+            seen_trial = true;
+          }
+          if (!a.success()) {
+            ++failed;
+            if (std::isfinite(a.moved_m)) {
+              ++still_of;
+              still += a.moved_m < 0.005;
+            }
+            again += last_failed && !a.target.empty() && a.target == last_failed->target;
+          }
+          last_failed = a.success() ? nullptr : &a;
+        }
+      }
+      t.add({e.name, planner, std::to_string(runs), pct(first_ok, first), pct(successes, trials), pct(top_ok, top),
+             pct(lower_ok, lower), pct(still, still_of),
+             pct(again, failed), std::to_string(ends[RunEnd::kCleared]), std::to_string(ends[RunEnd::kAttemptCap]),
+             std::to_string(ends[RunEnd::kFailureCap]), std::to_string(ends[RunEnd::kNoExecutableGrasp]),
+             std::to_string(ends[RunEnd::kError])});
+    }
+  }
+  return t.str() +
+         "\nPer experiment and planner, over its runs' trials: \"first trial\", the share of runs whose first "
+         "trial succeeded; GSR, successes / trials; \"rank 1\" and \"rank 2+\", the successes of the trials that "
+         "executed the planner's rank 1, and of those that executed a lower rank (rank 1 failed the checks before "
+         "moving); \"moved nothing\", failed trials after which no object left "
+         "in the task-space had moved more than 5 mm (its centre of mass: the scene as it was); \"again on the "
+         "same object\", failed trials aimed at the object the previous trial, also failed, aimed at; then how "
+         "the runs ended (the trial cap, the failures in a row, the plans in a row with nothing to execute, a "
+         "simulation error).\n";
+}
+
+// Each experiment's scenes seen from above (the records' layout, once per
+// repeat): how far apart the objects stood and how near the edges.
+std::string scenes_table(const std::vector<ExperimentSummaryInput>& experiments) {
+  MdTable t({"Experiment", "Arrangement", "scenes", "objects", "least gap (mm)", "median gap (mm)",
+             "least from the edges (mm)"},
+            {false, false, true, true, true, true, true});
+  for (const auto& e : experiments) {
+    std::map<int, const RunRecord*> scenes;  // repeat -> a run of it (every planner's scene is the same)
+    for (const auto& run : e.runs)
+      if (std::isfinite(run.layout.min_wall_m)) scenes.emplace(run.repeat, &run);
+    if (scenes.empty()) continue;
+    double least = std::numeric_limits<double>::infinity(), wall = least;
+    std::vector<double> medians;
+    int objects = 0;
+    for (const auto& [repeat, run] : scenes) {
+      (void)repeat;
+      objects = std::max(objects, run->objects);
+      wall = std::min(wall, run->layout.min_wall_m);
+      if (std::isfinite(run->layout.min_gap_m)) {
+        least = std::min(least, run->layout.min_gap_m);
+        medians.push_back(run->layout.median_gap_m);
+      }
+    }
+    std::string median = kDash;
+    if (!medians.empty()) {
+      std::sort(medians.begin(), medians.end());
+      const std::size_t n = medians.size();
+      median = fixed(1000.0 * (n % 2 ? medians[n / 2] : 0.5 * (medians[n / 2 - 1] + medians[n / 2])), 1);
+    }
+    t.add({e.name, e.arrangement.empty() ? kDash : e.arrangement, std::to_string(scenes.size()),
+           std::to_string(objects), medians.empty() ? kDash : fixed(1000.0 * least, 1), median, fixed(1000.0 * wall, 1)});
+  }
+  return t.str() +
+         "\nEach object's footprint is its meshes' convex hull on the floor as the scene settled; \"least gap\": the "
+         "nearest two footprints of any scene (0: touching or overlapping); \"median gap\": the median over scenes of "
+         "each scene's median distance from an object to its nearest neighbour; \"least from the edges\": the "
+         "nearest any footprint came to the task-space's edges (the bin's walls).\n";
+}
+
 std::string code_span(std::string s) {
   std::replace(s.begin(), s.end(), '`', '\'');
   return "`" + one_line(s) + "`";
@@ -643,6 +747,10 @@ std::string gap_markdown(const ReportProvenance& provenance, const std::vector<E
        "gdi_share"},
       {"oracle_memory", "protocol: the oracle with a failure memory",
        "the same memory for the oracle; change from `oracle`", "oracle"},
+      {"gdi_share_failure_cap", "protocol: gdi_share under the failure cap",
+       "binpick's first protocol instead of the paper's: the top 5 ranked instead of every cluster, at most 2 n + 2 "
+       "trials instead of 3 n, stopped after 5 failures in a row; change from `gdi_share`",
+       "gdi_share"},
       {"gdi_plus", "beyond the paper: GDI+ (the metric gripper), Kinect V1 noise",
        "stage 5's index replaced by GDI+'s (the fingers' footprint, free depth, stroke, room and palm in metres; "
        "README: GDI+); change from `gdi_share`",
@@ -880,6 +988,10 @@ std::string tables_markdown(const ReportProvenance& provenance, const std::vecto
   s += paper_table(experiments, "II", "95.55% (alpha) and 95.83% (beta)");
   s += "\n## Table III — comparison of strategies\n\n";
   s += table3(experiments);
+  s += "\n## How the trials went\n\n";
+  s += trials_table(experiments);
+  s += "\n## The scenes\n\n";
+  s += scenes_table(experiments);
   s += "\n## Failure reasons\n\n";
   s += failure_table(experiments);
   s += method_legend(experiments);

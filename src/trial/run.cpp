@@ -74,7 +74,8 @@ RunRecord run_clear(Cell& cell, const RunConfig& config, const std::function<voi
       run.end = RunEnd::kAttemptCap;
       break;
     }
-    if (consecutive_failures >= config.limits.max_consecutive_failures) {
+    if (config.limits.protocol == Protocol::kFailureCap &&
+        consecutive_failures >= config.limits.max_consecutive_failures) {
       run.end = RunEnd::kFailureCap;
       break;
     }

@@ -32,6 +32,8 @@ trial::RunRecord sample_run(const std::string& experiment, const std::string& pl
   run.objects = 3;
   run.limits.max_attempts = 7;
   run.limits.count_unexecuted = true;
+  run.limits.protocol = trial::Protocol::kFailureCap;
+  run.layout = {0.0321, 0.1 / 3, -0.002};
   run.end = trial::RunEnd::kFailureCap;
   run.object_names = {"soap_bar", "baseball", "flashlight"};
   run.wall_s = 1.25;
@@ -74,9 +76,32 @@ TEST(RunRecordJson, EveryFieldReadsBackBitForBit) {
   EXPECT_TRUE(std::isinf(back.attempts[0].grasp_position_m.y()));
   EXPECT_TRUE(std::isnan(back.attempts[0].moved_m));
   EXPECT_FALSE(back.attempts[2].executed);
+  EXPECT_EQ(back.limits.protocol, trial::Protocol::kFailureCap);
+  EXPECT_EQ(back.layout.median_gap_m, run.layout.median_gap_m);
+  EXPECT_EQ(back.layout.min_wall_m, run.layout.min_wall_m);
   EXPECT_EQ(trial::attempts_fingerprint({back}), trial::attempts_fingerprint({run}));
   trial::ReportProvenance p;
   EXPECT_EQ(trial::runs_csv(p, {back}), trial::runs_csv(p, {run}));
+}
+
+// A record from before the protocols were named and the layout measured
+// ran the failure cap and has no layout.
+TEST(RunRecordJson, AnOlderRecordRanTheFailureCapAndHasNoLayout) {
+  trial::RunRecord run = sample_run("x", "gdi", 0);
+  run.limits.protocol = trial::Protocol::kPaper;
+  nlohmann::json j = trial::run_record_json(run);
+  j["limits"].erase("protocol");
+  j.erase("layout");
+  const trial::RunRecord back = trial::run_record_from_json(j);
+  EXPECT_EQ(back.limits.protocol, trial::Protocol::kFailureCap);
+  EXPECT_TRUE(std::isnan(back.layout.min_gap_m));
+  j["limits"]["protocol"] = "vgn";
+  try {
+    trial::run_record_from_json(j);
+    FAIL() << "accepted an unknown protocol";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("limits.protocol"), std::string::npos) << e.what();
+  }
 }
 
 TEST(RunRecordJson, ABadRecordNamesTheField) {

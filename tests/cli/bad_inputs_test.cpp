@@ -386,6 +386,10 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
       {"experiment: a gap between objects too large to place them", trial + "e.yaml", "e.yaml", "min_gap_m",
        experiment("min_gap_m: 0.5\n")},
       {"experiment: a negative wall gap", trial + "e.yaml", "e.yaml", "wall_gap_m", experiment("wall_gap_m: -0.01\n")},
+      {"experiment: an unknown separation rule", trial + "e.yaml", "e.yaml", "separation",
+       experiment("separation: loose\n")},
+      {"experiment: an unknown protocol", trial + "e.yaml", "e.yaml", "limits.protocol",
+       experiment("limits: {protocol: vgn}\n")},
       // Scenes (binpick render).
       {"scene: no such model file", "binpick render --out out --scene nope.xml", "nope.xml", "no such model file",
        nullptr},

@@ -13,7 +13,7 @@ trap '"$root/tools/slurm_local.sh" stop "$work/cluster"; rm -rf "$work"' EXIT
 conf=$("$root/tools/slurm_local.sh" start "$work/cluster") || exit $?  # 77: skip
 eval "$conf"
 
-sweep=(sweep --experiment table1_1_clutter_red_11 --experiment table2_3_separated_red_15 --quick --repeats 2
+sweep=(sweep --experiment table1_1_clutter_red_11 --experiment table2_3_separated_red_8 --quick --repeats 2
        --planner gdi --planner oracle)
 "$binpick" "${sweep[@]}" --threads 2 --out "$work/local" -q > /dev/null
 "$binpick" "${sweep[@]}" --slurm --tasks 2 --submit --out "$work/slurm"

@@ -41,7 +41,7 @@ int data_rows(const fs::path& csv) {
 
 // Two experiments, two planners, two repeats: 8 runs of a few seconds each.
 const std::string kSweep =
-    "sweep --experiment table1_1_clutter_red_11 --experiment table2_3_separated_red_15 --quick --repeats 2 "
+    "sweep --experiment table1_1_clutter_red_11 --experiment table2_3_separated_red_8 --quick --repeats 2 "
     "--planner gdi --planner oracle";
 constexpr int kRuns = 8;
 
@@ -129,21 +129,21 @@ TEST_F(Sweep, BadFoldersAndOptionsAreOneMessageAndExitTwo) {
   EXPECT_EQ(sh("$B report empty"), 2);
   EXPECT_NE(err().find("empty/sweep.json"), std::string::npos) << err();
   // Folders of two plans.
-  ASSERT_EQ(sh("$B sweep --experiment table2_3_separated_red_15 --quick --planner oracle --out a -q"), 0) << err();
-  ASSERT_EQ(sh("$B sweep --experiment table2_3_separated_red_15 --quick --planner gdi --out b -q"), 0) << err();
+  ASSERT_EQ(sh("$B sweep --experiment table2_3_separated_red_8 --quick --planner oracle --out a -q"), 0) << err();
+  ASSERT_EQ(sh("$B sweep --experiment table2_3_separated_red_8 --quick --planner gdi --out b -q"), 0) << err();
   EXPECT_EQ(sh("$B report a b --out ab"), 2);
   EXPECT_NE(err().find("b/sweep.json: another sweep"), std::string::npos) << err();
   EXPECT_FALSE(fs::exists(path("ab")));
   // A corrupt record names its file.
-  std::ofstream(path("a/runs/table2_3_separated_red_15__oracle__r0000.json")) << "{\"experiment\":";
+  std::ofstream(path("a/runs/table2_3_separated_red_8__oracle__r0000.json")) << "{\"experiment\":";
   EXPECT_EQ(sh("$B report a"), 2);
-  EXPECT_NE(err().find("a/runs/table2_3_separated_red_15__oracle__r0000.json: not JSON"), std::string::npos) << err();
+  EXPECT_NE(err().find("a/runs/table2_3_separated_red_8__oracle__r0000.json: not JSON"), std::string::npos) << err();
   // A grid key the file does not have, a bad value, a bad shard: nothing is written.
-  EXPECT_EQ(sh("$B sweep --experiment table2_3_separated_red_15 --grid nosuch=1 --out g1"), 2);
+  EXPECT_EQ(sh("$B sweep --experiment table2_3_separated_red_8 --grid nosuch=1 --out g1"), 2);
   EXPECT_NE(err().find("nosuch"), std::string::npos) << err();
-  EXPECT_EQ(sh("$B sweep --experiment table2_3_separated_red_15 --grid k.max=-2 --out g2"), 2);
-  EXPECT_NE(err().find("table2_3_separated_red_15.yaml (grid point k.max=-2)"), std::string::npos) << err();
-  EXPECT_EQ(sh("$B sweep --experiment table2_3_separated_red_15 --shard 3/3 --out g3"), 2);
+  EXPECT_EQ(sh("$B sweep --experiment table2_3_separated_red_8 --grid k.max=-2 --out g2"), 2);
+  EXPECT_NE(err().find("table2_3_separated_red_8.yaml (grid point k.max=-2)"), std::string::npos) << err();
+  EXPECT_EQ(sh("$B sweep --experiment table2_3_separated_red_8 --shard 3/3 --out g3"), 2);
   EXPECT_EQ(sh("$B sweep --resume a --repeats 3"), 2);  // the plan is the folder's
   EXPECT_EQ(sh("$B sweep --out g4"), 2);
   EXPECT_NE(err().find("--experiment"), std::string::npos) << err();
@@ -152,7 +152,7 @@ TEST_F(Sweep, BadFoldersAndOptionsAreOneMessageAndExitTwo) {
 
 TEST_F(Sweep, SlurmScriptsAreWrittenAndNothingRunsHere) {
   // Three scenes of one run each: each of the 3 tasks has one.
-  ASSERT_EQ(sh("$B sweep --experiment table2_3_separated_red_15 --quick --repeats 3 --planner oracle --slurm --tasks 3 "
+  ASSERT_EQ(sh("$B sweep --experiment table2_3_separated_red_8 --quick --repeats 3 --planner oracle --slurm --tasks 3 "
                "--cpus-per-task 2 --out s"),
             0)
       << err();

@@ -3,7 +3,7 @@
 // and DIR/runs/ID.json (one finished run's record) — and the report made from
 // them, and its page (index.html, the Markdown through cmark-gfm). The input's first byte says which file the rest is: even, sweep.json
 // (read, then the report of its runs, none of them finished); odd, the record
-// of run table2_3_separated_red_15__oracle__r0000 in a folder whose sweep.json
+// of run table2_3_separated_red_8__oracle__r0000 in a folder whose sweep.json
 // is that experiment's, one repeat, the oracle only (read, then the report).
 // Refusals are io::InputError naming the file; any other exception escapes
 // and is a finding.
@@ -37,7 +37,7 @@ std::string folder_with(const std::string& name, const std::string& file, const 
 
 const bench::Sweep& one_run_sweep() {
   static const bench::Sweep sweep = [] {
-    bench::Experiment e = bench::read_experiment(bench::experiment_path("table2_3_separated_red_15"));
+    bench::Experiment e = bench::read_experiment(bench::experiment_path("table2_3_separated_red_8"));
     e = bench::quick(e);
     e.planners = {*binpick::trial::method_from_string("oracle")};
     bench::Sweep s;

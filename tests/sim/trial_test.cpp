@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "binpick/objects/catalog.hpp"
+#include "binpick/objects/mesh.hpp"
 #include "binpick/sim/cell.hpp"
 #include "binpick/sim/trial_cell.hpp"
 #include "binpick/bench/experiment.hpp"
@@ -86,7 +87,7 @@ Separation separation(const sim::TrialCell& cell) {
 
 // The experiments' pool, as the shipped experiment files name it.
 std::vector<std::string> experiments_pool() {
-  return bench::read_experiment(bench::experiment_path("table2_1_separated_red_15")).scene.pool;
+  return bench::read_experiment(bench::experiment_path("table2_1_separated_red_8")).scene.pool;
 }
 
 // Every shipped experiment reads and draws from one pool, named object by
@@ -122,28 +123,76 @@ sim::SceneGenConfig separated_pool_in_bin(int objects) {
   return c;
 }
 
-// Separated with a gap: 8 pool objects stand apart and stay apart (no
-// object touches another); without it, in a full task-space some touch.
-TEST(SceneGeneration, SeparatedObjectsKeepTheirGap) {
+// The footprints' gaps of two erasers lying 0.20 m apart (centre to
+// centre, along their 130 mm length): the gap between their hulls and to the
+// walls is what their meshes give.
+TEST(SceneSeparation, TwoErasersAreTheirMeshesApart) {
+  const objects::CatalogEntry* e = catalog().find("dry_erase_eraser");
+  ASSERT_NE(e, nullptr);
+  double lo = 1e9, hi = -1e9, bottom = 1e9;
+  for (const auto& file : e->collision_files)
+    for (const auto& v : objects::read_obj(catalog().folder + "/" + file).vertices) {
+      lo = std::min(lo, v.x());
+      hi = std::max(hi, v.x());
+      bottom = std::min(bottom, v.z());
+    }
+  sim::SceneSpec spec;
+  spec.environment = "bin";
+  spec.objects = {{"dry_erase_eraser", "a", Eigen::Vector3d(0.35, 0.0, 0.001 - bottom), Eigen::Quaterniond::Identity()},
+                  {"dry_erase_eraser", "b", Eigen::Vector3d(0.55, 0.0, 0.001 - bottom), Eigen::Quaterniond::Identity()}};
+  const sim::TrialCell cell(spec, catalog(), {});
+  const sim::SceneSeparation s = sim::measure_separation(cell);
+  EXPECT_EQ(s.objects, 2);
+  EXPECT_NEAR(s.min_gap_m, 0.20 - (hi - lo), 1e-5);
+  EXPECT_NEAR(s.median_gap_m, s.min_gap_m, 1e-12);
+  EXPECT_NEAR(s.min_wall_m, std::min(0.35 + lo - 0.25, 0.65 - 0.55 - hi), 1e-5);
+}
+
+// Separated, strict (the default): the pool's objects stand a finger and the
+// paper's 2 cm apart and inside the walls once settled, as measured;
+// crowded (the old rule), 15 in the bin touch; strict cannot stand 15 and
+// says so.
+TEST(SceneGeneration, StrictlySeparatedObjectsKeepTheirGapAsMeasured) {
   sim::SceneGenConfig c = separated_pool_in_bin(8);
-  c.min_gap_m = 0.02;
-  for (std::uint64_t seed : {1, 2, 3}) EXPECT_EQ(separation(*sim::generate_scene(c, catalog(), seed, {})).touching, 0) << seed;
+  ASSERT_EQ(c.separation, sim::Separation::kStrict);
+  ASSERT_DOUBLE_EQ(c.min_gap_m, 0.032);
+  ASSERT_DOUBLE_EQ(c.wall_gap_m, 0.032);
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const auto cell = sim::generate_scene(c, catalog(), seed, {});
+    const sim::SceneSeparation s = sim::measure_separation(*cell);
+    EXPECT_EQ(s.objects, 8) << seed;
+    EXPECT_GE(s.min_gap_m, 0.032 - 0.003) << seed;
+    EXPECT_GE(s.min_wall_m, 0.032 - 0.003) << seed;
+    EXPECT_EQ(separation(*cell).touching, 0) << seed;
+  }
   c.objects = 15;
-  c.min_gap_m = 0.0;
-  int touching = 0;
-  for (std::uint64_t seed : {1, 2, 3}) touching += separation(*sim::generate_scene(c, catalog(), seed, {})).touching;
-  EXPECT_GT(touching, 0);
+  c.separation = sim::Separation::kCrowded;
+  c.min_gap_m = 0.02;
+  c.wall_gap_m = 0.005;
+  double least = 1.0;
+  for (std::uint64_t seed : {1, 2, 3}) least = std::min(least, sim::measure_separation(*sim::generate_scene(c, catalog(), seed, {})).min_gap_m);
+  EXPECT_LT(least, 0.005);
+  c.separation = sim::Separation::kStrict;
+  try {
+    sim::generate_scene(c, catalog(), 1, {});
+    ADD_FAILURE() << "15 objects stood 20 mm apart";
+  } catch (const sim::SceneError& x) {
+    EXPECT_NE(std::string(x.what()).find("cannot stand 15 objects 20 mm apart"), std::string::npos) << x.what();
+  }
   c.min_gap_m = 0.2;
   EXPECT_THROW(c.validate(), std::invalid_argument);
 }
 
-// 15 of the pool's objects in the bin: placed largest first, few touch (the
-// old order, smallest and largest at random, had 31 % touching on the Table
-// II scenes; seeds 1-30 now 10 %, most scenes none and a few, whose
-// footprints had to shrink, up to 10); asked to keep 30 mm from the walls,
-// they do (less what they slide while settling).
+// Crowded (the old rule): 15 of the pool's objects in the bin placed
+// largest first, few touch (the old order, smallest and largest at random,
+// had 31 % touching on the Table II scenes; seeds 1-30 now 10 %, most scenes
+// none and a few, whose footprints had to shrink, up to 10); asked to keep
+// 30 mm from the walls, they do (less what they slide while settling).
 TEST(SceneGeneration, SeparatedObjectsArePlacedLargestFirstAndKeepOffTheWalls) {
   sim::SceneGenConfig c = separated_pool_in_bin(15);
+  c.separation = sim::Separation::kCrowded;
+  c.min_gap_m = 0.02;
+  c.wall_gap_m = 0.005;
   int touching = 0, objects = 0;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     touching += separation(*sim::generate_scene(c, catalog(), seed, {})).touching;

@@ -331,11 +331,34 @@ TEST(Run, ClearsAndCountsLikeThePaper) {
   EXPECT_NE(run.attempts[0].seed, run.attempts[1].seed);
 }
 
+// The paper's protocol: failures in a row do not end a run; 3 x the
+// objects trials do, and a success in between changes nothing of that.
+TEST(Run, ThePapersProtocolTriesUntilClearedOrThreeTimesTheObjects) {
+  FakeCell fake(3);
+  fake.script = {false};  // every grasp closes on nothing
+  Cell cell = fake.cell();
+  RunConfig rc;
+  ASSERT_EQ(rc.limits.protocol, Protocol::kPaper);
+  rc.limits.max_consecutive_failures = 4;
+  const RunRecord run = run_clear(cell, rc);
+  EXPECT_EQ(run.end, RunEnd::kAttemptCap);
+  EXPECT_EQ(run.attempts.size(), 9u);
+  EXPECT_EQ(metrics(run).mt, 9);
+  FakeCell late(2);
+  late.script = {false, false, false, false, true, true};  // four failures (the cap above), then two picks
+  Cell late_cell = late.cell();
+  const RunRecord cleared = run_clear(late_cell, rc);
+  EXPECT_EQ(cleared.end, RunEnd::kCleared);
+  EXPECT_EQ(metrics(cleared).mt, 6);
+  EXPECT_EQ(metrics(cleared).op, 0);
+}
+
 TEST(Run, StopsAtTheConsecutiveFailureCap) {
   FakeCell fake(3);
   fake.script = {false};  // every grasp closes on nothing
   Cell cell = fake.cell();
   RunConfig rc;
+  rc.limits.protocol = Protocol::kFailureCap;
   rc.limits.max_consecutive_failures = 4;
   const RunRecord run = run_clear(cell, rc);
   EXPECT_EQ(run.end, RunEnd::kFailureCap);
@@ -376,6 +399,7 @@ TEST(Run, APlanWithNoExecutableGraspIsNotATrialAndEnoughOfThemEndTheRun) {
   old.reach = false;
   Cell old_cell = old.cell();
   rc.limits.count_unexecuted = true;
+  rc.limits.protocol = Protocol::kFailureCap;
   const RunRecord counted = run_clear(old_cell, rc);
   EXPECT_EQ(counted.end, RunEnd::kFailureCap);
   EXPECT_EQ(metrics(counted).attempts, 4);
@@ -392,6 +416,7 @@ TEST(Run, AFailureMemoryTriesAFailedGraspsRegionLastForItsTrials) {
   RunConfig rc;
   rc.seed = 5;
   rc.k.k_min = rc.k.k_max = 5;
+  rc.limits.protocol = Protocol::kFailureCap;
   rc.limits.max_consecutive_failures = 4;
   FakeCell plain(5);
   plain.script = {false};

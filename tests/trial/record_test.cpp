@@ -56,14 +56,24 @@ TEST(RunEndNames, AreSnakeCase) {
 
 // ------------------------------------------------------------------- limits
 
-TEST(RunLimits, CapIsTwiceTheObjectsPlusTwoUnlessGiven) {
+// The paper's protocol caps at 3 x the objects, the failure cap at 2 n + 2,
+// unless the experiment gives the cap.
+TEST(RunLimits, CapIsThreeTimesTheObjectsOrTwicePlusTwoUnlessGiven) {
   RunLimits limits;
+  ASSERT_EQ(limits.protocol, Protocol::kPaper);
+  EXPECT_EQ(limits.attempt_cap(5), 15);
+  EXPECT_EQ(limits.attempt_cap(11), 33);
+  EXPECT_EQ(limits.attempt_cap(0), 0);
+  limits.protocol = Protocol::kFailureCap;
   EXPECT_EQ(limits.attempt_cap(5), 12);
   EXPECT_EQ(limits.attempt_cap(11), 24);
   EXPECT_EQ(limits.attempt_cap(0), 2);
   limits.max_attempts = 7;
   EXPECT_EQ(limits.attempt_cap(5), 7);
   EXPECT_EQ(limits.attempt_cap(100), 7);
+  EXPECT_STREQ(to_string(Protocol::kPaper), "paper");
+  EXPECT_EQ(protocol_from_string("failure_cap"), Protocol::kFailureCap);
+  EXPECT_EQ(protocol_from_string("Paper"), std::nullopt);
 }
 
 TEST(RunLimits, ValidateNamesTheFieldAndTheValue) {
@@ -213,8 +223,10 @@ TEST(RunMetricsFromLog, PerfectRunIsAllOnes) {
 }
 
 TEST(RunMetricsFromLog, RunAtTheCapTakesTheCapAsMt) {
-  // 3 objects, default cap 2*3+2 = 8: S F F F F S F F -> not cleared.
-  const RunRecord run = run_of(3, "SFFFFSFF", RunEnd::kAttemptCap, Outcome::kNoGrasp);
+  // 3 objects, the failure cap's 2*3+2 = 8: S F F F F S F F -> not cleared.
+  RunRecord run = run_of(3, "SFFFFSFF", RunEnd::kAttemptCap, Outcome::kNoGrasp);
+  run.limits.protocol = Protocol::kFailureCap;
+  EXPECT_EQ(metrics(RunRecord(run_of(3, "SFFFFSFFF", RunEnd::kAttemptCap, Outcome::kNoGrasp))).mt, 9);  // the paper's 3 x 3
   const RunMetrics m = metrics(run);
   EXPECT_FALSE(m.cleared);
   EXPECT_EQ(m.mt, 8);
@@ -268,7 +280,7 @@ TEST(RunMetricsFromLog, NoAttemptsGiveZeroRates) {
   EXPECT_EQ(m.gsr, 0.0);
   EXPECT_EQ(m.dr, 0.0);
   EXPECT_EQ(m.alpha, 0.0);
-  EXPECT_EQ(m.mt, 8);
+  EXPECT_EQ(m.mt, 9);  // the paper's cap, 3 x 3
   EXPECT_FALSE(m.cleared);
 }
 

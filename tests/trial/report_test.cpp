@@ -283,7 +283,7 @@ TEST(RunsCsv, OneLinePerRunWithItsMetrics) {
             "experiment,planner,repeat,scene_seed,objects,NoT,OP,MT,cleared,alpha,beta,attempts,successes,GSR,DR,"
             "end,error,wall_s");
   EXPECT_EQ(lines[3], "t1,gdi,0,1000,5,5,3,7,true,0.600000,0.714286,7,5,0.714286,1.000000,cleared,,12.500");
-  EXPECT_EQ(lines[4], "t1,gdi,1,1001,3,3,1,8,false,0.333333,0.375000,8,1,0.125000,0.333333,attempt_cap,,12.500");
+  EXPECT_EQ(lines[4], "t1,gdi,1,1001,3,3,1,9,false,0.333333,0.333333,8,1,0.125000,0.333333,attempt_cap,,12.500");
 }
 
 // ----------------------------------------------------------------- tables
@@ -351,6 +351,37 @@ TEST(TablesMarkdown, HasTheSectionsAndTheProvenance) {
   EXPECT_LT(i, ii);
   EXPECT_LT(ii, iii);
   EXPECT_LT(iii, f);
+}
+
+// How the trials went, counted by hand: run 0 "FSFS" (its first trial
+// failed; the failure moved nothing), run 1 "SFF" aiming twice at the same
+// object, the second at rank 2, and the scenes' layout once per repeat.
+TEST(TablesMarkdown, HowTheTrialsWentAndTheScenesCountByHand) {
+  ExperimentSummaryInput e;
+  e.name = "t1";
+  e.table = "I";
+  e.arrangement = "separated";
+  RunRecord a = run_of("t1", "gdi", 0, 2, "FSFS", RunEnd::kCleared);
+  RunRecord b = run_of("t1", "gdi", 1, 3, "SFF", RunEnd::kFailureCap);
+  for (auto& x : a.attempts) x.rank = 1, x.moved_m = 0.0;
+  a.attempts[2].moved_m = 0.02;
+  b.attempts[1].target = b.attempts[2].target = "box_9";
+  b.attempts[2].rank = 2;
+  a.layout = {0.040, 0.050, 0.035};
+  b.layout = {0.030, 0.070, 0.033};
+  RunRecord b2 = b;  // another planner on repeat 1's scene: counted once
+  b2.planner = "oracle";
+  e.runs = {a, b, b2};
+  const std::string md = tables_markdown(provenance(), {e});
+  const auto trials = table_rows(md, "## How the trials went");
+  ASSERT_EQ(trials.size(), 3u);
+  EXPECT_EQ(trials[0][3], "first trial (%)");
+  EXPECT_EQ(find_row(trials, "t1", "gdi"),
+            (std::vector<std::string>{"t1", "gdi", "2", "50 (1/2)", "43 (3/7)", "50 (3/6)", "0 (0/1)", "50 (1/2)",
+                                      "25 (1/4)", "1", "0", "1", "0", "0"}));
+  const auto scenes = table_rows(md, "## The scenes");
+  ASSERT_EQ(scenes.size(), 2u);
+  EXPECT_EQ(scenes[1], (std::vector<std::string>{"t1", "separated", "2", "3", "30.0", "60.0", "33.0"}));
 }
 
 TEST(TablesMarkdown, TableOnePutsThePaperRowBesideBinpicksMeanAndCi) {
@@ -502,7 +533,7 @@ TEST(GapMarkdown, StepsFromThePaperToGdiInOrderWithPairedChanges) {
   const std::string md = gap_markdown(provenance(), ledger_experiments());
   EXPECT_EQ(md.rfind("# binpick: the gap to the paper", 0), 0u);
   const auto rows = table_rows(md, "## Table I (clutter)");
-  ASSERT_EQ(rows.size(), 10u);  // header + 9 steps
+  ASSERT_EQ(rows.size(), 11u);  // header + 10 steps
   EXPECT_EQ(rows[1][0], "paper (the real cell)");
   EXPECT_EQ(rows[1][2], "100.00");
   EXPECT_EQ(rows[2][0], "oracle, this cell (`oracle`)");
@@ -539,10 +570,13 @@ TEST(GapMarkdown, StepsFromThePaperToGdiInOrderWithPairedChanges) {
   EXPECT_EQ(rows[8][0], "protocol: the oracle with a failure memory (`oracle_memory`)");
   EXPECT_EQ(rows[8][3], "25.0 (n=1)");
   EXPECT_EQ(rows[8][6], "1");
+  // The failure-cap row is not in these runs: a row that says so.
+  EXPECT_EQ(rows[9][0], "protocol: gdi_share under the failure cap (`gdi_share_failure_cap`)");
+  EXPECT_EQ(rows[9][6], "0");
   // GDI+ is paired with gdi_share, the index it replaces: OP 4, 2 (100, 50)
   // against 75, 50: +25 and 0.
-  EXPECT_EQ(rows[9][0], "beyond the paper: GDI+ (the metric gripper), Kinect V1 noise (`gdi_plus`)");
-  EXPECT_EQ(rows[9][3].rfind("12.5 ±", 0), 0u) << rows[9][3];
+  EXPECT_EQ(rows[10][0], "beyond the paper: GDI+ (the metric gripper), Kinect V1 noise (`gdi_plus`)");
+  EXPECT_EQ(rows[10][3].rfind("12.5 ±", 0), 0u) << rows[10][3];
   // Its targets: against the better reading (gdi_share's 62.5 beats
   // gdi_max's 25) and the oracle (100, 75: 0 and -25), and its failures
   // (2 of its 8 trials slipped).
@@ -560,7 +594,7 @@ TEST(GapMarkdown, StepsFromThePaperToGdiInOrderWithPairedChanges) {
       << md;
   // Table II has no runs: its steps are there, unmeasured, and no GDI+ targets.
   const auto ii = table_rows(md, "## Table II (separated)");
-  ASSERT_EQ(ii.size(), 10u);
+  ASSERT_EQ(ii.size(), 11u);
   EXPECT_EQ(ii[2][6], "0");
   EXPECT_EQ(md.find("separated: at least 95 %"), std::string::npos);
 }
@@ -608,7 +642,7 @@ TEST(IsolationMarkdown, CountsEachMethodPerEnvironmentAndNamesPoolObjectsBelowTa
 TEST(Methods, NamesReadingsAndStreams) {
   EXPECT_EQ(method_names(),
             "random, centroid, min_eigen_axis, highest_point, gdi, gdi_plus, gdi_max, gdi_share, gdi_share_noise_free, "
-            "gdi_share_true_segmentation, gdi_share_memory, oracle, oracle_memory");
+            "gdi_share_true_segmentation, gdi_share_memory, gdi_share_failure_cap, oracle, oracle_memory");
   // GDI+ plans the opening, as the oracle: the gripper opens to it, on its own stream.
   const Method plus = *method_from_string("gdi_plus");
   EXPECT_EQ(plus.planner, PlannerKind::kGdiPlus);

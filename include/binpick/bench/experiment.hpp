@@ -9,8 +9,9 @@
 //   label: Clutter(Red)                  # the paper's "Environment" column
 //   environment: bin                     # bin | table
 //   arrangement: clutter                 # clutter | separated
-//   min_gap_m: 0.02                      # separated: footprints this far apart (default 0.02; 0: 2 mm)
-//   wall_gap_m: 0.02                     # separated: footprints this far inside the walls (default 0.005)
+//   separation: strict                   # separated: strict (the gaps below, or a scene error) | crowded
+//   min_gap_m: 0.032                     # separated: footprints this far apart (default 0.032: a finger and 2 cm)
+//   wall_gap_m: 0.032                    # separated: footprints this far inside the walls (default 0.032)
 //   objects: 11                          # [1, 60]
 //   planners: [gdi]                      # methods (trial/method.hpp): random centroid min_eigen_axis
 //                                        # highest_point gdi gdi_max gdi_share gdi_share_noise_free

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -233,6 +234,17 @@ class TrialCell final : public trial::DepthSource,
 enum class Arrangement { kClutter, kSeparated };
 const char* to_string(Arrangement a);
 
+/// What a separated scene promises. kStrict: every object's footprint at
+/// least min_gap_m from every other and wall_gap_m inside the task-space's
+/// edges, measured once the scene has settled (a scene that cannot meet it
+/// is a SceneError: too many objects for the floor). kCrowded (what
+/// separated meant before the strict rule): where they do not all fit the
+/// gap is halved twice and then
+/// dropped, and then the footprints are shrunk in 4 % steps (to 80 %), so
+/// that in a full task-space objects touch.
+enum class Separation { kStrict, kCrowded };
+const char* to_string(Separation s);
+
 struct SceneGenConfig {
   std::string environment = "bin";   ///< "bin" or "table"
   Arrangement arrangement = Arrangement::kClutter;
@@ -248,14 +260,16 @@ struct SceneGenConfig {
   /// the whole task-space; the isolation table drops one object near the
   /// centre (0.25), so that it shows the object's resting poses, not a wall.
   double drop_spread = 1.0;
-  /// Separated: the footprints' rectangles at least this far apart [m],
-  /// [0, 0.1] (default: the paper's finger clearance, 2 cm); where they do
-  /// not all fit, halved (twice) and then 2 mm, before the rectangles are
-  /// shrunk. The largest are placed first.
-  double min_gap_m = 0.02;
+  Separation separation = Separation::kStrict;
+  /// Separated: the footprints at least this far apart [m], [0, 0.1].
+  /// Default: a finger's thickness along the closing direction (12 mm) and
+  /// the paper's 2 cm clearance beside it, so that a finger fits between
+  /// any two neighbours.
+  double min_gap_m = 0.032;
   /// Separated: the footprints at least this far inside the task-space's
-  /// edges (the bin's walls) [m], [0, 0.1].
-  double wall_gap_m = 0.005;
+  /// edges (the bin's walls) [m], [0, 0.1]; default as min_gap_m: a finger
+  /// fits between an object and a wall.
+  double wall_gap_m = 0.032;
   /// Draw only objects whose middle dimension is at most this [m] (they fit
   /// the gripper in their resting pose); 0: no limit.
   double max_middle_dimension_m = 0.0;
@@ -288,5 +302,17 @@ std::unique_ptr<TrialCell> generate_scene(const SceneGenConfig& config, const ob
 /// settled state copied, nothing compiled or run again: a repeat's scene
 /// is made once for all its methods).
 std::unique_ptr<TrialCell> copy_scene(const TrialCell& scene, const TrialCellConfig& cell_config);
+
+/// How far apart the objects in the task-space stand, seen from above: an
+/// object's footprint is the convex hull of its collision meshes' vertices
+/// projected on the floor, as it rests now. NaN where there is nothing to
+/// measure (fewer than two objects; no object).
+struct SceneSeparation {
+  int objects = 0;                                              ///< in the task-space
+  double min_gap_m = std::numeric_limits<double>::quiet_NaN();  ///< least distance between two footprints (0: overlapping)
+  double median_gap_m = std::numeric_limits<double>::quiet_NaN();  ///< median over objects of the gap to the nearest other
+  double min_wall_m = std::numeric_limits<double>::quiet_NaN();    ///< least distance of a footprint from the task-space's edges
+};
+SceneSeparation measure_separation(const TrialCell& cell);
 
 }  // namespace binpick::sim

@@ -10,6 +10,7 @@
 //   gdi_share_true_segmentation  gdi_share_noise_free's stage 5 on the true
 //              segmentation (one cluster per visible object; simulation only)
 //   gdi_share_memory  gdi_share with a failure memory (FailureMemory)
+//   gdi_share_failure_cap  gdi_share under the failure-cap protocol (Protocol)
 //   oracle     the true scene's best top-down grasp (simulation only)
 //   oracle_memory  the oracle with a failure memory
 #pragma once
@@ -35,6 +36,9 @@ struct Method {
   bool true_segmentation = false;
   /// The loop's failure memory it runs with (off but for the `_memory` methods).
   FailureMemory memory;
+  /// The protocol it runs under when not the experiment's (the
+  /// `_failure_cap` methods).
+  std::optional<Protocol> protocol;
   std::string description;                  ///< for tables
   /// The plan configuration it runs with, from an experiment's.
   PlanConfig configure(PlanConfig plan) const;

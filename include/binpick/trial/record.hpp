@@ -67,18 +67,31 @@ struct AttemptRecord {
   bool success() const { return outcome == Outcome::kSuccess; }
 };
 
+/// The clear-the-bin protocol. kPaper (Pharswan et al.): the robot grasps
+/// until the task-space is empty, the planner ranking every cluster (the
+/// best one that passes the checks before moving is tried), up to 3 x the
+/// objects spawned. kFailureCap (binpick's first protocol): the top 5
+/// ranked, up to 2 x the objects + 2, and also stopped after
+/// max_consecutive_failures failed trials in a row.
+enum class Protocol { kPaper, kFailureCap };
+/// "paper", "failure_cap".
+const char* to_string(Protocol protocol);
+std::optional<Protocol> protocol_from_string(const std::string& name);
+
 /// When a run stops.
 struct RunLimits {
-  int max_attempts = 0;              ///< trials; 0: 2 x the objects spawned (+ 2); else [1, 1000]
-  /// Failed trials in a row that end a run, and plans in a row with no
-  /// executable grasp that end it; [1, 1000].
+  Protocol protocol = Protocol::kPaper;
+  int max_attempts = 0;              ///< trials; 0: the protocol's cap (3 n, or 2 n + 2); else [1, 1000]
+  /// Plans in a row with no executable grasp that end a run, and (the
+  /// failure-cap protocol) failed trials in a row that end it; [1, 1000].
   int max_consecutive_failures = 5;
   /// Count a plan with no executable grasp as a (failed) trial, as binpick
   /// did before 0.2 (README: What a plan with no executable grasp counts as).
   bool count_unexecuted = false;
   /// Whether `a` is one of the run's trials.
   bool is_trial(const AttemptRecord& a) const { return a.executed || count_unexecuted; }
-  /// The cap for a run of `objects`: max_attempts, or 2 n + 2 when 0.
+  /// The cap for a run of `objects`: max_attempts, or when 0 the
+  /// protocol's: 3 n (paper), 2 n + 2 (failure cap).
   int attempt_cap(int objects) const;
   /// Throws std::invalid_argument naming the field.
   void validate() const;
@@ -87,6 +100,15 @@ struct RunLimits {
 /// Why a run stopped.
 enum class RunEnd { kCleared, kAttemptCap, kFailureCap, kNoExecutableGrasp, kError };
 const char* to_string(RunEnd end);
+
+/// How a run's scene was laid out, seen from above (each object's footprint:
+/// its meshes' convex hull on the floor), where the cell can measure it
+/// (the simulation; NaN on a real cell, and with fewer than two objects).
+struct SceneLayout {
+  double min_gap_m = std::numeric_limits<double>::quiet_NaN();     ///< least gap between two footprints (0: overlapping)
+  double median_gap_m = std::numeric_limits<double>::quiet_NaN();  ///< median over objects of the gap to the nearest other
+  double min_wall_m = std::numeric_limits<double>::quiet_NaN();    ///< least distance of a footprint from the task-space's edges
+};
 
 /// One clear-the-bin run.
 struct RunRecord {
@@ -99,6 +121,7 @@ struct RunRecord {
   RunEnd end = RunEnd::kCleared;
   std::string error;             ///< when end == kError
   std::vector<std::string> object_names;
+  SceneLayout layout;            ///< the scene as the run found it
   std::vector<AttemptRecord> attempts;
   double wall_s = 0.0;
 };
