@@ -552,7 +552,7 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
         cell_config.sleep = e.sleep;
         if (job.planner.noise_free) cell_config.noise.model = synth::NoiseModel::kNone;
         std::unique_ptr<sim::TrialCell> cell = make_cell(job, cell_config);
-        const sim::SceneSeparation layout = sim::measure_separation(*cell);
+        const trial::SceneLayout layout = sim::measure_separation(*cell);
         if (options.on_cell) options.on_cell(job, *cell);
         const RunConfig rc = run_config(e, job.planner, job.scene_seed);
         trial::Cell c = cell->cell();
@@ -585,7 +585,7 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
         if (options.on_first_plan && job.repeat == 0)
           first = [&](const DepthFrame& f, const PlanResult& p) { options.on_first_plan(job, f, p); };
         run = run_clear(c, rc, on_attempt, first);
-        run.layout = {layout.min_gap_m, layout.median_gap_m, layout.min_wall_m};
+        run.layout = layout;
       } catch (const std::exception& x) {
         run = RunRecord{};
         run.end = RunEnd::kError;

@@ -330,7 +330,7 @@ std::unique_ptr<TrialCell> generate_once(const SceneGenConfig& config, const obj
   if (config.arrangement == Arrangement::kSeparated && config.separation == Separation::kStrict) {
     // Placed by their footprint rectangles (which hold the meshes); what
     // settling moved them is allowed up to kSettleSlack_m.
-    const SceneSeparation sep = measure_separation(*cell);
+    const trial::SceneLayout sep = measure_separation(*cell);
     std::ostringstream why;
     why.setf(std::ios::fixed);
     why.precision(1);
@@ -396,10 +396,24 @@ double segment_distance(const cv::Point2d& p, const cv::Point2d& a, const cv::Po
   return std::sqrt(d.dot(d));
 }
 
+// Whether an edge normal of `p` separates the convex polygons p and q (the
+// separating axis theorem, in double: OpenCV 4.6's intersectConvexConvex
+// writes past its buffer when rounding makes a hull look non-convex).
+bool separated_by_an_edge_of(const std::vector<cv::Point2f>& p, const std::vector<cv::Point2f>& q) {
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const cv::Point2d a = p[k], b = p[(k + 1) % p.size()];
+    const cv::Point2d n(b.y - a.y, a.x - b.x);
+    double p_lo = std::numeric_limits<double>::infinity(), p_hi = -p_lo, q_lo = p_lo, q_hi = -p_lo;
+    for (const cv::Point2d v : p) p_lo = std::min(p_lo, n.dot(v)), p_hi = std::max(p_hi, n.dot(v));
+    for (const cv::Point2d v : q) q_lo = std::min(q_lo, n.dot(v)), q_hi = std::max(q_hi, n.dot(v));
+    if (p_hi < q_lo || q_hi < p_lo) return true;
+  }
+  return false;
+}
+
 // The distance between two convex polygons; 0 where they overlap.
 double polygon_gap(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b) {
-  std::vector<cv::Point2f> both;
-  if (cv::intersectConvexConvex(a, b, both) > 0) return 0.0;
+  if (!separated_by_an_edge_of(a, b) && !separated_by_an_edge_of(b, a)) return 0.0;
   double gap = std::numeric_limits<double>::infinity();
   for (int pass = 0; pass < 2; ++pass) {
     const auto& p = pass ? b : a;
@@ -412,7 +426,7 @@ double polygon_gap(const std::vector<cv::Point2f>& a, const std::vector<cv::Poin
 
 }  // namespace
 
-SceneSeparation measure_separation(const TrialCell& cell) {
+trial::SceneLayout measure_separation(const TrialCell& cell) {
   const mjModel* m = cell.model();
   const mjData* d = cell.data();
   const std::vector<trial::ObjectView> views = cell.objects();
@@ -435,8 +449,7 @@ SceneSeparation measure_separation(const TrialCell& cell) {
     hulls.emplace_back();
     cv::convexHull(p, hulls.back());
   }
-  SceneSeparation s;
-  s.objects = static_cast<int>(hulls.size());
+  trial::SceneLayout s;
   if (hulls.empty()) return s;
   const trial::Workspace& ws = cell.workspace();
   s.min_wall_m = std::numeric_limits<double>::infinity();

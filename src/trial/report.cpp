@@ -551,8 +551,8 @@ std::string scenes_table(const std::vector<ExperimentSummaryInput>& experiments)
     double least = std::numeric_limits<double>::infinity(), wall = least;
     std::vector<double> medians;
     int objects = 0;
-    for (const auto& [repeat, run] : scenes) {
-      (void)repeat;
+    for (const auto& scene : scenes) {
+      const RunRecord* run = scene.second;
       objects = std::max(objects, run->objects);
       wall = std::min(wall, run->layout.min_wall_m);
       if (std::isfinite(run->layout.min_gap_m)) {

@@ -141,11 +141,15 @@ TEST(SceneSeparation, TwoErasersAreTheirMeshesApart) {
   spec.objects = {{"dry_erase_eraser", "a", Eigen::Vector3d(0.35, 0.0, 0.001 - bottom), Eigen::Quaterniond::Identity()},
                   {"dry_erase_eraser", "b", Eigen::Vector3d(0.55, 0.0, 0.001 - bottom), Eigen::Quaterniond::Identity()}};
   const sim::TrialCell cell(spec, catalog(), {});
-  const sim::SceneSeparation s = sim::measure_separation(cell);
-  EXPECT_EQ(s.objects, 2);
+  const trial::SceneLayout s = sim::measure_separation(cell);
   EXPECT_NEAR(s.min_gap_m, 0.20 - (hi - lo), 1e-5);
   EXPECT_NEAR(s.median_gap_m, s.min_gap_m, 1e-12);
   EXPECT_NEAR(s.min_wall_m, std::min(0.35 + lo - 0.25, 0.65 - 0.55 - hi), 1e-5);
+  // One across the other, 10 cm above it: seen from above they overlap.
+  spec.objects[1].position_m = Eigen::Vector3d(0.35, 0.0, 0.101 - bottom);
+  spec.objects[1].orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI_2, Eigen::Vector3d::UnitZ()));
+  const sim::TrialCell crossed(spec, catalog(), {});
+  EXPECT_EQ(sim::measure_separation(crossed).min_gap_m, 0.0);
 }
 
 // Separated, strict (the default): the pool's objects stand a finger and the
@@ -159,8 +163,8 @@ TEST(SceneGeneration, StrictlySeparatedObjectsKeepTheirGapAsMeasured) {
   ASSERT_DOUBLE_EQ(c.wall_gap_m, 0.032);
   for (std::uint64_t seed : {1, 2, 3}) {
     const auto cell = sim::generate_scene(c, catalog(), seed, {});
-    const sim::SceneSeparation s = sim::measure_separation(*cell);
-    EXPECT_EQ(s.objects, 8) << seed;
+    const trial::SceneLayout s = sim::measure_separation(*cell);
+    EXPECT_EQ(cell->objects().size(), 8u) << seed;
     EXPECT_GE(s.min_gap_m, 0.032 - 0.003) << seed;
     EXPECT_GE(s.min_wall_m, 0.032 - 0.003) << seed;
     EXPECT_EQ(separation(*cell).touching, 0) << seed;

@@ -6,7 +6,6 @@
 
 #include <cstdint>
 #include <functional>
-#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -303,16 +302,10 @@ std::unique_ptr<TrialCell> generate_scene(const SceneGenConfig& config, const ob
 /// is made once for all its methods).
 std::unique_ptr<TrialCell> copy_scene(const TrialCell& scene, const TrialCellConfig& cell_config);
 
-/// How far apart the objects in the task-space stand, seen from above: an
-/// object's footprint is the convex hull of its collision meshes' vertices
-/// projected on the floor, as it rests now. NaN where there is nothing to
-/// measure (fewer than two objects; no object).
-struct SceneSeparation {
-  int objects = 0;                                              ///< in the task-space
-  double min_gap_m = std::numeric_limits<double>::quiet_NaN();  ///< least distance between two footprints (0: overlapping)
-  double median_gap_m = std::numeric_limits<double>::quiet_NaN();  ///< median over objects of the gap to the nearest other
-  double min_wall_m = std::numeric_limits<double>::quiet_NaN();    ///< least distance of a footprint from the task-space's edges
-};
-SceneSeparation measure_separation(const TrialCell& cell);
+/// How far apart the objects in the task-space stand now, seen from above
+/// (an object's footprint: the convex hull of its collision meshes'
+/// vertices projected on the floor); NaN gaps with fewer than two objects,
+/// and NaN throughout with none.
+trial::SceneLayout measure_separation(const TrialCell& cell);
 
 }  // namespace binpick::sim
