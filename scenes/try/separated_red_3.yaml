@@ -26,7 +26,7 @@ pool:
   names: [water_bottle, soap_bar, toothbrush_pack, dry_erase_eraser, bottle_brush, flashlight,
           baseball, light_bulb, deodorant_stick, foil_roll, brush, stapler, banana, spray_can,
           screwdriver, toy_car]
-limits: {max_attempts: 0, max_consecutive_failures: 5}   # 0: 2 x objects + 2
+limits: {protocol: paper, max_attempts: 0, max_consecutive_failures: 5}   # 0: 3 x objects
 plan:
   # The paper's parameters: l_v 30 px, depth margin 0.025 m, camera at 1.3 m
   # (the cell's Kinect). Fingertips at most 40 mm below the palm point (the

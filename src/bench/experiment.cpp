@@ -227,6 +227,7 @@ Experiment parse_experiment(const YAML::Node& root, const std::string& path, con
     optional_field(p, "min_smallest_dimension_m", e.scene.min_smallest_dimension_m,
                    [&](const YAML::Node& n) { return to_double(path, "pool.min_smallest_dimension_m", n); });
   }
+  if (copy) e.limits.protocol = trial::Protocol::kFailureCap;  // a sweep's copy from before the protocols were named
   if (const YAML::Node l = root["limits"]) {
     check_keys(path, "limits", l, {"protocol", "max_attempts", "max_consecutive_failures", "count_unexecuted"});
     if (l["protocol"]) {
@@ -234,8 +235,6 @@ Experiment parse_experiment(const YAML::Node& root, const std::string& path, con
       const std::optional<trial::Protocol> p = trial::protocol_from_string(v);
       if (!p) fail(path, "limits.protocol", l["protocol"], "expected paper or failure_cap, got '" + v + "'");
       e.limits.protocol = *p;
-    } else if (copy) {
-      e.limits.protocol = trial::Protocol::kFailureCap;  // a sweep's copy from before the protocols were named
     }
     optional_field(l, "max_attempts", e.limits.max_attempts, [&](const YAML::Node& n) { return to_int(path, "limits.max_attempts", n); });
     optional_field(l, "max_consecutive_failures", e.limits.max_consecutive_failures,

@@ -98,11 +98,10 @@ bool inside(const Rect& r, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi)
 }
 
 // Separated: natural pose, random yaw, footprints `min_gap` apart and
-// `wall_gap` inside the task-space's edges; when they do not all fit, the
-// gap is halved twice and then dropped, and then the footprints are shrunk
-// in 4% steps (to 80%), so that in a full task-space objects touch now and
-// then, as in the paper's "placed separately in random pose, even sometimes
-// in overlapping situations".
+// `wall_gap` inside the task-space's edges. Strict: that or a SceneError.
+// Crowded (the old rule): when they do not all fit, the gap is halved twice
+// and then dropped, and then the footprints are shrunk in 4% steps (to
+// 80%), so that in a full task-space objects touch now and then.
 void place_separated(std::vector<ObjectPlacement>& objs, const std::vector<Footprint>& fp, const Eigen::Vector2d& half,
                      double min_gap, double wall_gap, bool strict, detail::Rng& rng) {
   const Eigen::Vector2d lo = kCentre - half + Eigen::Vector2d::Constant(wall_gap);

@@ -75,8 +75,8 @@ std::vector<Method> all_methods() {
   share_capped.name = "gdi_share_failure_cap";
   share_capped.protocol = Protocol::kFailureCap;
   share_capped.description =
-      "gdi_share under binpick's first protocol: the top 5 ranked, at most 2 x objects + 2 trials, stopped after 5 "
-      "failures in a row";
+      "gdi_share under binpick's first protocol: the top 5 ranked, at most 2 x objects + 2 trials (unless the "
+      "experiment says), stopped after the experiment's failures in a row";
   out.push_back(share_capped);
   Method oracle;
   oracle.name = "oracle";

@@ -182,9 +182,14 @@ RunRecord run_record_from_json(const json& j) {
   }
   if (j.contains("layout")) {  // records from before it have none: NaN
     const json& layout = field(j, "layout");
-    run.layout.min_gap_m = get_double(layout, "min_gap_m");
-    run.layout.median_gap_m = get_double(layout, "median_gap_m");
-    run.layout.min_wall_m = get_double(layout, "min_wall_m");
+    if (!layout.is_object()) bad("layout", "expected an object of gaps, got " + layout.dump());
+    try {
+      run.layout.min_gap_m = get_double(layout, "min_gap_m");
+      run.layout.median_gap_m = get_double(layout, "median_gap_m");
+      run.layout.min_wall_m = get_double(layout, "min_wall_m");
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("layout.") + e.what());
+    }
   }
   run.wall_s = get_double(j, "wall_s");
   const json& attempts = field(j, "attempts");

@@ -501,8 +501,8 @@ std::string trials_table(const std::vector<ExperimentSummaryInput>& experiments)
           if (!run.limits.is_trial(a)) continue;
           ++trials;
           successes += a.success();
-          (a.rank <= 1 ? top : lower) += 1;
-          (a.rank <= 1 ? top_ok : lower_ok) += a.success();
+          if (a.rank == 1) top += 1, top_ok += a.success();  // rank 0: a counted plan that executed nothing
+          if (a.rank >= 2) lower += 1, lower_ok += a.success();
           if (!seen_trial) {
             ++first;
             first_ok += a.success();
@@ -749,7 +749,8 @@ std::string gap_markdown(const ReportProvenance& provenance, const std::vector<E
        "the same memory for the oracle; change from `oracle`", "oracle"},
       {"gdi_share_failure_cap", "protocol: gdi_share under the failure cap",
        "binpick's first protocol instead of the paper's: the top 5 ranked instead of every cluster, at most 2 n + 2 "
-       "trials instead of 3 n, stopped after 5 failures in a row; change from `gdi_share`",
+       "trials instead of 3 n (unless the experiment says), stopped after the experiment's failures in a row; change "
+       "from `gdi_share`",
        "gdi_share"},
       {"gdi_plus", "beyond the paper: GDI+ (the metric gripper), Kinect V1 noise",
        "stage 5's index replaced by GDI+'s (the fingers' footprint, free depth, stroke, room and palm in metres; "

@@ -77,6 +77,7 @@ TEST(RunRecordJson, EveryFieldReadsBackBitForBit) {
   EXPECT_TRUE(std::isnan(back.attempts[0].moved_m));
   EXPECT_FALSE(back.attempts[2].executed);
   EXPECT_EQ(back.limits.protocol, trial::Protocol::kFailureCap);
+  EXPECT_EQ(back.layout.min_gap_m, run.layout.min_gap_m);
   EXPECT_EQ(back.layout.median_gap_m, run.layout.median_gap_m);
   EXPECT_EQ(back.layout.min_wall_m, run.layout.min_wall_m);
   EXPECT_EQ(trial::attempts_fingerprint({back}), trial::attempts_fingerprint({run}));
@@ -116,6 +117,38 @@ TEST(RunRecordJson, ABadRecordNamesTheField) {
   j = trial::run_record_json(sample_run("x", "gdi", 0));
   j.erase("scene_seed");
   EXPECT_THROW(trial::run_record_from_json(j), std::invalid_argument);
+}
+
+// A sweep's copy from before the protocols and the strict separation were
+// named (no "protocol", no "separation") resumes as it ran: the failure cap,
+// the crowded placement with its own gaps.
+TEST(SweepPlan, AnOlderCopyResumesUnderTheFailureCapAndTheCrowdedRule) {
+  nlohmann::json j = bench::read_experiment(bench::experiment_path("table2_1_separated_red_8")).to_json();
+  j["limits"].erase("protocol");
+  j.erase("separation");
+  j["min_gap_m"] = 0.02;
+  j["wall_gap_m"] = 0.005;
+  const bench::Experiment old = bench::experiment_from_json(j, "sweep.json");
+  EXPECT_EQ(old.limits.protocol, trial::Protocol::kFailureCap);
+  EXPECT_EQ(old.scene.separation, sim::Separation::kCrowded);
+  EXPECT_DOUBLE_EQ(old.scene.min_gap_m, 0.02);
+  j.erase("limits");
+  EXPECT_EQ(bench::experiment_from_json(j, "sweep.json").limits.protocol, trial::Protocol::kFailureCap);
+}
+
+// The paper's protocol offers every ranked grasp; the failure-cap row the top 5.
+TEST(SweepPlan, TheProtocolSetsTheRunsCapAndHowManyGraspsAreOffered) {
+  const bench::Experiment e = bench::read_experiment(bench::experiment_path("table1_1_clutter_red_11"));
+  ASSERT_EQ(e.limits.protocol, trial::Protocol::kPaper);
+  const trial::RunConfig paper = bench::run_config(e, *trial::method_from_string("gdi_share"), 1);
+  EXPECT_EQ(paper.limits.protocol, trial::Protocol::kPaper);
+  EXPECT_EQ(paper.plan.top_n, 100);
+  EXPECT_EQ(paper.limits.attempt_cap(11), 33);
+  const trial::RunConfig capped = bench::run_config(e, *trial::method_from_string("gdi_share_failure_cap"), 1);
+  EXPECT_EQ(capped.limits.protocol, trial::Protocol::kFailureCap);
+  EXPECT_EQ(capped.plan.top_n, 5);
+  EXPECT_EQ(capped.limits.attempt_cap(11), 24);
+  EXPECT_EQ(capped.seed, paper.seed);  // the same stream: paired attempt for attempt
 }
 
 TEST(SweepPlan, EveryBuiltInExperimentReadsBackFromItsJson) {

@@ -224,10 +224,11 @@ TEST(Arm, GripperDriveIsStableAtTheStep) {
 }
 
 // Each finger's pad is a row of capsules along the finger (MuJoCo 2.2.2's
-// box-box contact has bugs); they overlap, so the pad's face has no groove:
-// with two capsules 15 mm apart, the 7 mm groove between them was a ledge a
-// screwdriver's shaft rested on after the fingers opened (table1_2, repeat 6).
-TEST(Gripper, ThePadsOfAFingerLeaveNoGrooveBetweenThem) {
+// box-box contact has bugs); they overlap, so the pad's face has no groove,
+// only a cusp at most 3 mm deep: with two capsules 15 mm apart, the 7 mm
+// groove between them was a ledge a screwdriver's shaft rested on after the
+// fingers opened (table1_2, repeat 6).
+TEST(Gripper, ThePadsOfAFingerOverlapWithoutAGroove) {
   ModelPtr model = load_model(data_dir() + "/scenes/hold_test.xml");
   const mjModel* m = model.get();
   for (const char* finger : {"finger_left", "finger_right"}) {
@@ -243,9 +244,13 @@ TEST(Gripper, ThePadsOfAFingerLeaveNoGrooveBetweenThem) {
     }
     ASSERT_GE(pads.size(), 2u) << finger;
     std::sort(pads.begin(), pads.end());
-    for (std::size_t i = 1; i < pads.size(); ++i)
-      EXPECT_LT(pads[i].first - pads[i - 1].first - pads[i].second - pads[i - 1].second, 0.0)
+    for (std::size_t i = 1; i < pads.size(); ++i) {
+      const double d = pads[i].first - pads[i - 1].first, r = std::min(pads[i].second, pads[i - 1].second);
+      EXPECT_LT(d - pads[i].second - pads[i - 1].second, 0.0)
           << finger << ": a groove between pads " << i - 1 << " and " << i << " (m)";
+      // Between two equal capsules d apart, the face dips r - sqrt(r^2 - d^2 / 4).
+      EXPECT_LT(r - std::sqrt(std::max(0.0, r * r - 0.25 * d * d)), 0.003) << finger << ": the cusp's depth (m)";
+    }
   }
 }
 

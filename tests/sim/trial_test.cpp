@@ -163,11 +163,22 @@ TEST(SceneGeneration, StrictlySeparatedObjectsKeepTheirGapAsMeasured) {
   ASSERT_DOUBLE_EQ(c.wall_gap_m, 0.032);
   for (std::uint64_t seed : {1, 2, 3}) {
     const auto cell = sim::generate_scene(c, catalog(), seed, {});
-    const trial::SceneLayout s = sim::measure_separation(*cell);
     EXPECT_EQ(cell->objects().size(), 8u) << seed;
-    EXPECT_GE(s.min_gap_m, 0.032 - 0.003) << seed;
-    EXPECT_GE(s.min_wall_m, 0.032 - 0.003) << seed;
-    EXPECT_EQ(separation(*cell).touching, 0) << seed;
+    EXPECT_GT(separation(*cell).nearest_wall_m, 0.032 - 0.003) << seed;
+    // MuJoCo's own narrow phase, every object's geoms given a 29 mm margin:
+    // no two objects come within it (in 3D, which their footprints' gap bounds).
+    mjModel* m = cell->model();
+    mjData* d = cell->data();
+    for (int g = 0; g < m->ngeom; ++g)
+      if (cell->geom_object(g) >= 0) m->geom_margin[g] = 0.032 - 0.003;
+    mj_collision(m, d);
+    int near = 0;
+    for (int i = 0; i < d->ncon; ++i) {
+      const int a = cell->geom_object(d->contact[i].geom1), b = cell->geom_object(d->contact[i].geom2);
+      near += a >= 0 && b >= 0 && a != b;
+    }
+    EXPECT_EQ(near, 0) << seed;
+    EXPECT_GE(sim::measure_separation(*cell).min_gap_m, 0.032 - 0.003) << seed;
   }
   c.objects = 15;
   c.separation = sim::Separation::kCrowded;

@@ -364,6 +364,7 @@ TEST(TablesMarkdown, HowTheTrialsWentAndTheScenesCountByHand) {
   RunRecord a = run_of("t1", "gdi", 0, 2, "FSFS", RunEnd::kCleared);
   RunRecord b = run_of("t1", "gdi", 1, 3, "SFF", RunEnd::kFailureCap);
   for (auto& x : a.attempts) x.rank = 1, x.moved_m = 0.0;
+  for (auto& x : b.attempts) x.rank = 1;
   a.attempts[2].moved_m = 0.02;
   b.attempts[1].target = b.attempts[2].target = "box_9";
   b.attempts[2].rank = 2;

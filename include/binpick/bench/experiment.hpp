@@ -14,15 +14,15 @@
 //   wall_gap_m: 0.032                    # separated: footprints this far inside the walls (default 0.032)
 //   objects: 11                          # [1, 60]
 //   planners: [gdi]                      # methods (trial/method.hpp): random centroid min_eigen_axis
-//                                        # highest_point gdi gdi_max gdi_share gdi_share_noise_free
-//                                        # gdi_share_true_segmentation gdi_share_memory oracle
-//                                        # oracle_memory
+//                                        # highest_point gdi gdi_plus gdi_max gdi_share gdi_share_noise_free
+//                                        # gdi_share_true_segmentation gdi_share_memory
+//                                        # gdi_share_failure_cap oracle oracle_memory
 //   repeats: 5                           # [1, 1000]; each repeat is a new scene, the same for every planner
 //   seed: 101                            # scene r uses derive(seed, r)
 //   paper: {not: 11, op: 10, mt: 12, alpha: 90.90, beta: 91.67}   # optional: the paper's row
 //   k: {min: 6, max: 12}                 # or {per_object: true}
 //   pool: {max_middle_dimension_m: 0.08, min_smallest_dimension_m: 0.025, names: [...]}
-//   limits: {max_attempts: 0, max_consecutive_failures: 5}
+//   limits: {protocol: paper, max_attempts: 0, max_consecutive_failures: 5}   # or protocol: failure_cap
 //   attempt: {grip_force_n: 60, ...}     # AttemptConfig fields
 //   plan: {...}                          # a planner configuration, as `binpick plan --config`
 //   drop_spread: 1.0                     # clutter: drop points within this fraction of the room, (0, 1]

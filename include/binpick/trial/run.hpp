@@ -55,7 +55,8 @@ struct RunConfig {
 std::uint64_t attempt_seed(std::uint64_t seed, int n);
 
 /// Runs attempts on `cell` until the referee sees no object in the
-/// task-space, max attempts (trials), max consecutive failed trials, as many
+/// task-space, the protocol's cap of trials, max consecutive failed trials
+/// (the failure-cap protocol only), as many
 /// plans in a row with no executable grasp (when they are not trials, see
 /// RunLimits), or a simulation error. `on_attempt` sees each record as it is made; `on_plan` is passed to
 /// the first attempt only (stage pictures).
