@@ -326,18 +326,23 @@ AttemptRecord run_attempt(Cell& cell, const AttemptPlan& attempt_plan, const Att
   // is the drop box's business, not the grasp's (one that bounces off the
   // box's rim onto the ground is out of play too), and the reason says so.
   // Not picked: one that falls back into the task-space, or stays in the
-  // opened fingers. One that stays is what an operator sees in the gripper
-  // at home (a real cell: the object detection, or the camera): the attempt
-  // failed, the operator takes it out of the fingers and out of the cell,
-  // and no attempt is made with it attached.
-  for (const auto& v : cell.referee->objects()) {
+  // opened fingers. Whatever stays (the object, or another carried along) is
+  // what an operator sees in the gripper at home (a real cell: the object
+  // detection, or the camera): the operator takes it out of the fingers and
+  // out of the cell, and no attempt is made with it attached.
+  const std::vector<ObjectView> released = cell.referee->objects();
+  bool stayed = false;
+  for (const auto& v : released)
+    if (v.in_gripper) {
+      cell.referee->take_out(v.name);
+      stayed = stayed || v.name == r.object;
+    }
+  for (const auto& v : released) {
     if (v.name != r.object) continue;
     if (v.in_task_space) return finish(Outcome::kDroppedOutside, "let go over the drop box, it fell back into the task-space");
-    if (v.in_gripper) {
-      cell.referee->take_out(r.object);
+    if (stayed)
       return finish(Outcome::kDroppedOutside,
                     "let go over the drop box, it stayed in the opened fingers (taken out of the cell by hand)");
-    }
     const bool in_box = v.in_drop_box;
     cell.referee->take_out(r.object);
     return finish(Outcome::kSuccess, in_box ? "" : std::string(kLandedOutside));

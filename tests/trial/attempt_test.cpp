@@ -87,6 +87,7 @@ class FakeCell : public DepthSource, public Arm, public Gripper, public Referee 
     for (const auto& n : knocked_) v.push_back({n, false, false, false, true});
     if (holding_) v.push_back({held_, false, false, true, true});
     if (!stuck_.empty()) v.push_back({stuck_, false, false, true, true});
+    if (!tag_along.empty()) v.push_back({tag_along, false, false, true, true});
     return v;
   }
   std::string object_near(const Eigen::Vector3d&) const override { return present_.empty() ? "" : present_.back(); }
@@ -96,6 +97,7 @@ class FakeCell : public DepthSource, public Arm, public Gripper, public Referee 
   void take_out(const std::string& object) override {
     taken_out.push_back(object);
     if (object == stuck_) stuck_.clear();
+    if (object == tag_along) tag_along.clear();
   }
 
   Cell cell() {
@@ -113,7 +115,8 @@ class FakeCell : public DepthSource, public Arm, public Gripper, public Referee 
   bool reach = true;
   bool hit_floor = false;
   bool knock = false;
-  bool sticky = false;  // a held object stays in the opened fingers
+  bool sticky = false;    // a held object stays in the opened fingers
+  std::string tag_along;  // another object in the gripper, there until taken out
   std::vector<std::string> taken_out;
   std::vector<bool> script;
   int captures = 0, moves = 0, closes = 0;
@@ -221,6 +224,19 @@ TEST(Attempt, AnObjectLeftInTheOpenedFingersFailsAndIsTakenOutByHand) {
   EXPECT_EQ(next.outcome, Outcome::kSuccess) << next.reason;
   EXPECT_EQ(next.object, "object_0");
   EXPECT_EQ(next.remaining, 0);
+}
+
+// Another object carried along and still in the opened fingers is taken
+// out too; the one picked is picked.
+TEST(Attempt, AnotherObjectLeftInTheFingersIsTakenOutAndThePickStands) {
+  FakeCell fake(2);
+  fake.tag_along = "carried_along";
+  Cell cell = fake.cell();
+  const AttemptRecord r = run_attempt(cell, gdi_plan(), {}, 1);
+  EXPECT_EQ(r.outcome, Outcome::kSuccess) << r.reason;
+  EXPECT_EQ(r.object, "object_1");
+  EXPECT_EQ(fake.taken_out, (std::vector<std::string>{"carried_along", "object_1"}));
+  for (const auto& v : fake.objects()) EXPECT_FALSE(v.in_gripper) << v.name;
 }
 
 // Let go over the drop box is picked, wherever it lands out of play (the
