@@ -6,7 +6,13 @@ label: Clutter(Red)
 environment: bin
 arrangement: clutter
 objects: 11
-planners: [gdi_max, gdi_share, gdi_share_noise_free, gdi_share_true_segmentation, oracle, gdi_share_memory, oracle_memory, gdi_share_failure_cap, gdi_plus]   # both readings of equation 2, one without the noise, one on the true segmentation, the cell's ceiling, two with a failure memory, one under the failure-cap protocol (results/gap.md), and GDI+ (README: "GDI+")
+planners: [gdi_max, gdi_share, gdi_share_noise_free, gdi_share_true_segmentation, oracle, gdi_share_memory, oracle_memory,
+           gdi_share_failure_cap, gdi_plus, gdi_share_rank1, gdi_share_lv_opening, gdi_share_oracle_execution,
+           oracle_gdi_execution, gdi_share_true_segmentation_noisy]
+  # both readings of equation 2, one without the noise, one on the true segmentation, the cell's ceiling, two
+  # with a failure memory, one under the failure-cap protocol, GDI+ (README: "GDI+"), rank 1 only, the fingers
+  # opened to l_v, and the gap ledger's cross rows (results/gap.md: each grasp executed the other's way, the
+  # true segmentation on noisy depth)
 seed: 101
 paper: {not: 11, op: 10, mt: 12, alpha: 90.9, beta: 91.67}
 k: {min: 6, max: 12}          # the paper: 6 to 12 in clutter, whatever the count
@@ -24,6 +30,7 @@ pool:
           baseball, light_bulb, deodorant_stick, foil_roll, brush, stapler, banana, spray_can,
           screwdriver, toy_car]
 limits: {protocol: paper, max_attempts: 0, max_consecutive_failures: 5}   # paper: until cleared, every cluster ranked, 0: 3 x objects trials; 5 plans in a row with nothing to execute end a run
+band: {draws: 10, repeats: 3, planners: [gdi_share]}   # the cell's uncertainty (tables.md): gdi_share on the first 3 scenes in 10 drawn cells
 plan:
   # The paper's parameters: l_v 30 px, depth margin 0.025 m, camera at 1.3 m
   # (the cell's Kinect). Fingertips at most 40 mm below the palm point (the

@@ -196,6 +196,36 @@ void add_object_chart(std::vector<NamedChart>& out, const std::vector<trial::Iso
   out.push_back({"objects", std::move(c), std::max(1100, 40 * static_cast<int>(objects.size())), false});
 }
 
+/// The cell's uncertainty, one chart per method with band runs: for each
+/// experiment and table, the nominal cell's alpha and the draws' median as
+/// bars, the band's 5th and 95th percentiles and the paper's alpha as ticks.
+void add_band_charts(std::vector<NamedChart>& out, const std::vector<trial::ExperimentSummaryInput>& experiments) {
+  const std::vector<trial::BandStats> bands = trial::band_stats(experiments);
+  std::vector<std::string> planners;
+  for (const auto& b : bands) add_unique(planners, b.planner);
+  for (const auto& planner : planners) {
+    plot::Chart c;
+    c.title = "The cell's uncertainty: " + planner + "'s alpha in the nominal cell and over the drawn cells";
+    c.y_label = "alpha = OP/NoT [%]";
+    c.note = "bars: the nominal cell, the draws' median; ticks: the band (5th, 95th percentile of the draws), the paper";
+    c.y_max = 100.0;
+    plot::Series nominal{"nominal cell", {}, {}}, median{"median of the draws", {}, {}};
+    plot::Series low{"band, 5 %", {}, {}}, high{"band, 95 %", {}, {}}, paper{"paper", {}, {}};
+    for (const auto& b : bands) {
+      if (b.planner != planner) continue;
+      c.groups.push_back(b.experiment.empty() ? b.label : b.experiment);
+      nominal.values.push_back(pct(b.nominal));
+      median.values.push_back(b.draws > 0 ? pct(b.median) : kNaN);
+      low.values.push_back(b.draws > 0 ? pct(b.low) : kNaN);
+      high.values.push_back(b.draws > 0 ? pct(b.high) : kNaN);
+      paper.values.push_back(b.paper ? pct(*b.paper) : kNaN);
+    }
+    c.bars = {std::move(nominal), std::move(median)};
+    c.references = {std::move(low), std::move(high), std::move(paper)};
+    out.push_back({"band_" + planner, std::move(c), 1100, false});
+  }
+}
+
 }  // namespace
 
 std::vector<NamedChart> result_charts(const std::vector<trial::ExperimentSummaryInput>& experiments,
@@ -206,6 +236,7 @@ std::vector<NamedChart> result_charts(const std::vector<trial::ExperimentSummary
     add_table_chart(out, experiments, table, false);
   }
   add_table3_chart(out, experiments);
+  add_band_charts(out, experiments);
   add_outcome_charts(out, experiments);
   add_time_chart(out, experiments);
   add_object_chart(out, isolation);

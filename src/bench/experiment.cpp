@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <exception>
 #include <atomic>
 #include <filesystem>
@@ -66,6 +67,26 @@ void optional_field(const YAML::Node& node, const std::string& key, T& value, Re
 
 }  // namespace
 
+Experiment with_planners(Experiment e, const std::vector<trial::Method>& planners) {
+  e.planners = planners;
+  std::vector<trial::Method> band;
+  for (const trial::Method& m : e.band.planners)
+    if (std::find(planners.begin(), planners.end(), m) != planners.end()) band.push_back(m);
+  e.band.planners = band;
+  if (band.empty()) e.band.draws = 0;
+  return e;
+}
+
+std::string Band::text() const {
+  char out[256];
+  std::snprintf(out, sizeof out,
+                "friction x U(%.2f, %.2f), object mass x U(%.2f, %.2f), depth noise x U(%.2f, %.2f), the camera's "
+                "pose off by U(-%.0f, %.0f) mm an axis and up to %.1f deg about a random axis",
+                1 - cell.friction, 1 + cell.friction, 1 - cell.mass, 1 + cell.mass, 1 - cell.noise, 1 + cell.noise,
+                1000 * cell.camera_m, 1000 * cell.camera_m, cell.camera_deg);
+  return out;
+}
+
 void Experiment::validate() const {
   if (!std::regex_match(name, std::regex("[a-z0-9_]+")))
     throw std::invalid_argument("name must be [a-z0-9_]+, got '" + name + "'");
@@ -79,6 +100,16 @@ void Experiment::validate() const {
   attempt.validate();
   limits.validate();
   sleep.validate();
+  if (band.draws < 0 || band.draws > 1000)
+    throw std::invalid_argument("band.draws must be in [0, 1000], got " + std::to_string(band.draws));
+  if (band.repeats < 0 || band.repeats > repeats)
+    throw std::invalid_argument("band.repeats must be in [0, repeats = " + std::to_string(repeats) + "], got " +
+                                std::to_string(band.repeats));
+  if (band.on() && band.planners.empty()) throw std::invalid_argument("band.planners must name at least one planner");
+  for (const trial::Method& m : band.on() ? band.planners : std::vector<trial::Method>{})
+    if (std::find(planners.begin(), planners.end(), m) == planners.end())
+      throw std::invalid_argument("band.planners: " + m.name + " is not one of the experiment's planners");
+  band.cell.validate();
 }
 
 nlohmann::json Experiment::to_json() const {
@@ -124,6 +155,13 @@ nlohmann::json Experiment::to_json() const {
                   {"floor_clearance_m", attempt.floor_clearance_m}, {"wall_clearance_m", attempt.wall_clearance_m},
                   {"min_finger_depth_m", attempt.min_finger_depth_m}};
   j["sleep"] = {{"enabled", sleep.enabled}, {"motion_m", sleep.motion_m}, {"time_s", sleep.time_s}};
+  if (band.on()) {  // written only where set: old files' bytes stay
+    std::vector<std::string> bp;
+    for (const Method& method : band.planners) bp.push_back(method.name);
+    j["band"] = {{"draws", band.draws},           {"repeats", band.repeats},       {"planners", bp},
+                 {"friction", band.cell.friction}, {"mass", band.cell.mass},       {"noise", band.cell.noise},
+                 {"camera_m", band.cell.camera_m}, {"camera_deg", band.cell.camera_deg}};
+  }
   j["plan"] = io::plan_config_json(plan);
   return j;
 }
@@ -138,7 +176,8 @@ Experiment parse_experiment(const YAML::Node& root, const std::string& path, con
                             bool copy) {
   std::set<std::string> keys = {"name",  "title", "table", "label",     "environment", "arrangement", "objects",
                                 "planners", "repeats", "seed", "paper", "k", "pool", "limits", "attempt", "sleep",
-                                "plan", "separation", "min_gap_m", "wall_gap_m", "drop_spread", "keep_first"};
+                                "plan", "separation", "min_gap_m", "wall_gap_m", "drop_spread", "keep_first",
+                                "band"};
   if (copy) keys.insert({"source", "grid"});
   check_keys(path, "", root, keys);
   Experiment e;
@@ -266,6 +305,28 @@ Experiment parse_experiment(const YAML::Node& root, const std::string& path, con
     optional_field(s, "motion_m", e.sleep.motion_m,
                    [&](const YAML::Node& n) { return to_double(path, "sleep.motion_m", n); });
     optional_field(s, "time_s", e.sleep.time_s, [&](const YAML::Node& n) { return to_double(path, "sleep.time_s", n); });
+  }
+  if (const YAML::Node b = root["band"]) {
+    check_keys(path, "band", b, {"draws", "repeats", "planners", "friction", "mass", "noise", "camera_m", "camera_deg"});
+    optional_field(b, "draws", e.band.draws, [&](const YAML::Node& n) { return to_int(path, "band.draws", n); });
+    optional_field(b, "repeats", e.band.repeats, [&](const YAML::Node& n) { return to_int(path, "band.repeats", n); });
+    if (const YAML::Node n = b["planners"]) {
+      if (!n.IsSequence()) fail(path, "band.planners", n, "expected a list of planner names");
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        const std::string name = to_string_value(path, "band.planners", n[i]);
+        const auto method = method_from_string(name);
+        if (!method) fail(path, "band.planners", n[i], "unknown planner '" + name + "' (" + method_names() + ")");
+        e.band.planners.push_back(*method);
+      }
+    }
+    auto d = [&](const char* key, double& v) {
+      optional_field(b, key, v, [&](const YAML::Node& n) { return to_double(path, std::string("band.") + key, n); });
+    };
+    d("friction", e.band.cell.friction);
+    d("mass", e.band.cell.mass);
+    d("noise", e.band.cell.noise);
+    d("camera_m", e.band.cell.camera_m);
+    d("camera_deg", e.band.cell.camera_deg);
   }
   if (const YAML::Node p = root["plan"]) {
     YAML::Emitter out;
@@ -430,6 +491,8 @@ Experiment quick(Experiment e, int objects) {
   e.repeats = 1;
   e.scene.objects = std::min(e.scene.objects, objects);
   e.limits.max_attempts = e.limits.max_attempts > 0 ? std::min(e.limits.max_attempts, 12) : 0;
+  e.band.draws = std::min(e.band.draws, 2);  // the band's machinery, not its figures
+  e.band.repeats = std::min(e.band.repeats, 1);
   return e;
 }
 
@@ -447,6 +510,7 @@ RunConfig run_config(const Experiment& e, const trial::Method& method, std::uint
   if (method.protocol) rc.limits.protocol = *method.protocol;
   // The paper ranks every cluster; the failure cap offered the top 5.
   if (rc.limits.protocol == trial::Protocol::kPaper) rc.plan.top_n = 100;
+  if (method.top_n) rc.plan.top_n = *method.top_n;
   rc.memory = method.memory;
   // The planner's own stream: the same for a planner whatever others run.
   rc.seed = detail::derive_seed(seed, method.stream());
@@ -470,6 +534,21 @@ std::vector<RunJob> make_jobs(const std::vector<Experiment>& experiments) {
         jobs.push_back(job);
       }
     }
+    // The band: the same scenes and seeds in the drawn cells.
+    // (its first scenes, never more than the experiment runs: --repeats may lower them)
+    const int band_repeats = std::min(e.band.repeats > 0 ? e.band.repeats : e.repeats, e.repeats);
+    for (int draw = 1; draw <= e.band.draws; ++draw)
+      for (int r = 0; r < band_repeats; ++r)
+        for (const Method& m : e.band.planners) {
+          RunJob job;
+          job.experiment = shared;
+          job.planner = m;
+          job.repeat = r;
+          job.scene_seed = scene_seed(e, r);
+          job.run_seed = run_config(e, m, job.scene_seed).seed;
+          job.cell_draw = draw;
+          jobs.push_back(job);
+        }
   }
   return jobs;
 }
@@ -551,28 +630,39 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
         cell_config.sleep = e.sleep;
         if (job.planner.noise_free) cell_config.noise.model = synth::NoiseModel::kNone;
         std::unique_ptr<sim::TrialCell> cell = make_cell(job, cell_config);
+        if (job.cell_draw > 0) {
+          sim::CellUncertainty u = e.band.cell;
+          u.draw = job.cell_draw;
+          cell->vary(u.variation());
+        }
         const trial::SceneLayout layout = sim::measure_separation(*cell);
         if (options.on_cell) options.on_cell(job, *cell);
         const RunConfig rc = run_config(e, job.planner, job.scene_seed);
         trial::Cell c = cell->cell();
         // The methods that read the true scene plan with the simulation's own
         // planners; the others with the core's plan() on the depth frame.
-        std::unique_ptr<trial::GraspPlanner> truth;
+        // The oracle checks the fingers where this attempt will put them.
+        sim::OracleConfig oc;
+        oc.open_fully = rc.attempt.open_fully;
+        oc.opening_margin_m = rc.attempt.opening_margin_m;
+        oc.floor_clearance_m = rc.attempt.floor_clearance_m;
+        oc.min_finger_depth_m = rc.attempt.min_finger_depth_m;
+        oc.wall_clearance_m = rc.attempt.wall_clearance_m;
+        oc.tip_below_tcp_m = rc.attempt.tip_below_tcp_m;
+        oc.grip_force_n = rc.attempt.grip_force_n;
+        oc.pads_at_centre_of_mass = job.planner.pads_at_centre_of_mass();
+        std::unique_ptr<trial::GraspPlanner> truth, pads;
         if (job.planner.oracle) {
-          // The oracle checks the fingers where this attempt will put them.
-          sim::OracleConfig oc;
-          oc.open_fully = rc.attempt.open_fully;
-          oc.opening_margin_m = rc.attempt.opening_margin_m;
-          oc.floor_clearance_m = rc.attempt.floor_clearance_m;
-          oc.min_finger_depth_m = rc.attempt.min_finger_depth_m;
-          oc.wall_clearance_m = rc.attempt.wall_clearance_m;
-          oc.tip_below_tcp_m = rc.attempt.tip_below_tcp_m;
-          oc.grip_force_n = rc.attempt.grip_force_n;
           truth = std::make_unique<sim::OraclePlanner>(*cell, oc);
         } else if (job.planner.true_segmentation) {
           truth = std::make_unique<sim::TrueSegmentationPlanner>(*cell);
         }
         c.planner = truth.get();
+        // Another planner's grasps with the oracle's pad height (a cross row).
+        if (!job.planner.oracle && job.planner.pads_at_centre_of_mass()) {
+          pads = std::make_unique<sim::CentreOfMassPads>(*cell, oc, truth.get());
+          c.planner = pads.get();
+        }
         const int expected = e.scene.objects + 1;
         auto on_attempt = [&](const AttemptRecord& a) {
           if (!options.progress) return;
@@ -580,11 +670,21 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
           options.progress->advance(1, e.name + " " + job.planner.name + " #" + std::to_string(job.repeat + 1) +
                                            ": " + to_string(a.outcome));
         };
+        // The first plan: where its sampled poses went (the five stages' methods
+        // in the nominal cell), and the stage pictures of repeat 0.
+        const bool census = job.cell_draw == 0 && uses_stages(job.planner.planner) && !job.planner.oracle &&
+                            !job.planner.true_segmentation;
+        const bool pictures = options.on_first_plan && job.repeat == 0 && job.cell_draw == 0;
+        std::vector<trial::ObjectSamples> samples;
         std::function<void(const DepthFrame&, const PlanResult&)> first;
-        if (options.on_first_plan && job.repeat == 0)
-          first = [&](const DepthFrame& f, const PlanResult& p) { options.on_first_plan(job, f, p); };
+        if (census || pictures)
+          first = [&](const DepthFrame& f, const PlanResult& p) {
+            if (census) samples = sim::sample_census(*cell, f, p);
+            if (pictures) options.on_first_plan(job, f, p);
+          };
         run = run_clear(c, rc, on_attempt, first);
         run.layout = layout;
+        run.first_samples = std::move(samples);
       } catch (const std::exception& x) {
         run = RunRecord{};
         run.end = RunEnd::kError;
@@ -596,6 +696,7 @@ std::vector<RunRecord> run_jobs(const std::vector<RunJob>& jobs, const objects::
       run.planner = job.planner.name;
       run.repeat = job.repeat;
       run.scene_seed = job.scene_seed;
+      run.cell_draw = job.cell_draw;
       run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (options.progress && static_cast<int>(run.attempts.size()) < e.scene.objects + 1)
         options.progress->add_total(static_cast<int>(run.attempts.size()) - (e.scene.objects + 1));

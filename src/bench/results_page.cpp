@@ -182,6 +182,7 @@ std::string results_page(const Sweep& sweep, const io::OutputSet& files, const s
       {"attempts.csv", "one line per attempt"},
       {"attempts.jsonl", "the same as JSON lines"},
       {"runs.csv", "one line per run: NoT, OP, MT, alpha, beta"},
+      {"samples.csv", "per run and object seen in its first frame: where the first plan's sampled poses went"},
       {"objects_attempts.csv", "the attempts of the objects alone"},
       {"tables.md", "the tables as Markdown"},
       {"gap.md", "the gap to the paper as Markdown"},

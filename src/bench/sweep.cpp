@@ -114,13 +114,18 @@ Sweep sweep_from_json(const json& j, const std::string& where) {
   return s;
 }
 
-std::string run_id(const std::string& experiment, const std::string& planner, int repeat) {
-  char r[16];
-  std::snprintf(r, sizeof r, "r%04d", repeat);
+std::string run_id(const std::string& experiment, const std::string& planner, int repeat, int cell_draw) {
+  char r[32];
+  if (cell_draw > 0) std::snprintf(r, sizeof r, "r%04d__d%04d", repeat, cell_draw);
+  else std::snprintf(r, sizeof r, "r%04d", repeat);
   return experiment + "__" + planner + "__" + r;
 }
 
-std::string run_id(const RunJob& job) { return run_id(job.experiment->name, job.planner.name, job.repeat); }
+std::string run_id(const RunJob& job) {
+  return run_id(job.experiment->name, job.planner.name, job.repeat, job.cell_draw);
+}
+
+std::string run_id(const trial::RunRecord& run) { return run_id(run.experiment, run.planner, run.repeat, run.cell_draw); }
 
 Shard parse_shard(const std::string& text) {
   Shard s;
@@ -209,7 +214,7 @@ std::map<std::string, trial::RunRecord> finished_runs(const std::string& dir) {
     } catch (const std::invalid_argument& e) {
       throw io::InputError(file.string(), std::string("not a run record: ") + e.what());
     }
-    const std::string id = run_id(run.experiment, run.planner, run.repeat);
+    const std::string id = run_id(run);
     if (id != file.stem().string()) throw io::InputError(file.string(), "holds the run " + id);
     out.emplace(id, std::move(run));
   }
@@ -218,7 +223,7 @@ std::map<std::string, trial::RunRecord> finished_runs(const std::string& dir) {
 
 void write_run(const std::string& dir, const trial::RunRecord& run) {
   io::OutputSet out;
-  out.add("runs/" + run_id(run.experiment, run.planner, run.repeat) + ".json",
+  out.add("runs/" + run_id(run) + ".json",
           trial::run_record_json(run).dump() + "\n");
   out.commit(dir);
 }
@@ -323,13 +328,15 @@ io::OutputSet report_files(const Sweep& sweep, const std::vector<trial::RunRecor
       s.label = e.label;
       s.arrangement = sim::to_string(e.scene.arrangement);
       s.paper = e.paper;
+      if (e.band.on()) s.band = e.band.text();
       for (const auto& r : table_runs)
-        if (r.experiment == e.name) s.runs.push_back(r);
+        if (r.experiment == e.name) (r.cell_draw > 0 ? s.band_runs : s.runs).push_back(r);
       summaries.push_back(std::move(s));
     }
     out.add("attempts.csv", trial::attempts_csv(prov, table_runs));
     out.add("attempts.jsonl", trial::attempts_jsonl(prov, table_runs));
     out.add("runs.csv", trial::runs_csv(prov, table_runs));
+    out.add("samples.csv", trial::samples_csv(prov, table_runs));
     out.add("tables.md", trial::tables_markdown(prov, summaries));
     out.add("gap.md", trial::gap_markdown(prov, summaries));
     out.add("sweep.md", trial::experiments_markdown(prov, summaries));

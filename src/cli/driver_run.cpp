@@ -69,7 +69,7 @@ int run(const RunOptions& o, const std::string& command) {
   if (o.max_attempts > 0) e.limits.max_attempts = o.max_attempts;
   trial::Method method = e.planners.front();
   if (!o.planner.empty()) method = *trial::method_from_string(o.planner);
-  if (method.oracle || method.true_segmentation || method.noise_free)
+  if (method.simulation_only())
     throw io::InputError(o.experiment, "planner " + method.name +
                                            " reads the simulation's truth or its noise-free depth: it cannot run on a "
                                            "real cell (choose one of the core's planners, e.g. gdi)");

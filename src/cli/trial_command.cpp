@@ -248,7 +248,7 @@ int print_summary(const bench::Sweep& sweep, const std::vector<trial::RunRecord>
     std::vector<std::string> planners;
     std::map<std::string, std::vector<const trial::RunRecord*>> by_planner;
     for (const auto& r : runs) {
-      if (r.experiment != e.name) continue;
+      if (r.experiment != e.name || r.cell_draw > 0) continue;  // the band's runs: tables.md
       if (!by_planner.count(r.planner)) planners.push_back(r.planner);
       by_planner[r.planner].push_back(&r);
     }
@@ -468,7 +468,7 @@ int execute(const bench::Sweep& sweep, const std::string& dir, bool fresh, const
       video->attach(cell);
       return;
     }
-    if (job.repeat != 0 || job.planner != job.experiment->planners.front()) return;
+    if (job.repeat != 0 || job.cell_draw != 0 || job.planner != job.experiment->planners.front()) return;
     if (isolation.count(job.experiment->name)) return;  // no pictures of each object
     cv::Mat3b scene = cell.render_rgb("overview");
     cv::Mat3b top = cell.render_rgb("kinect");
@@ -530,8 +530,9 @@ std::vector<bench::Experiment> sweep_experiments(const TrialOptions& o) {
   for (const auto& path : paths) {
     for (bench::Experiment e : bench::expand_grid(path, axes)) {
       if (!o.planners.empty()) {
-        e.planners.clear();
-        for (const auto& p : o.planners) e.planners.push_back(*trial::method_from_string(p));
+        std::vector<trial::Method> chosen;
+        for (const auto& p : o.planners) chosen.push_back(*trial::method_from_string(p));
+        e = bench::with_planners(e, chosen);
       }
       if (o.seed >= 0) e.seed = static_cast<std::uint64_t>(o.seed);
       if (o.quick) e = bench::quick(e);
@@ -562,7 +563,7 @@ int run_resume(const TrialOptions& o, const std::string& who) {
 int run_trial(const TrialOptions& o, const std::string& command) {
   return guarded("binpick trial", [&] {
     bench::Experiment e = bench::read_experiment(bench::experiment_path(o.experiment));
-    if (!o.planner.empty()) e.planners = {*trial::method_from_string(o.planner)};
+    if (!o.planner.empty()) e = bench::with_planners(e, {*trial::method_from_string(o.planner)});
     if (o.seed >= 0) e.seed = static_cast<std::uint64_t>(o.seed);
     if (o.repeats > 0) e.repeats = o.repeats;
     TrialOptions opts = o;
@@ -820,7 +821,8 @@ void add_trial_commands(CLI::App& app, const std::string& command, std::function
                 "Experiment name (scenes/experiments/NAME.yaml) or an experiment YAML file")
       ->required();
   t->add_option("--planner", o->planner,
-                "Only this planner (run even if the experiment does not list it): " + trial::method_names() +
+                "Only this planner (run even if the experiment does not list it; the band only if it is one of its "
+                "planners): " + trial::method_names() +
                     " (README: The methods)")
       ->check([](const std::string& v) {
         return trial::method_from_string(v) ? std::string() : "unknown planner '" + v + "'";
@@ -862,7 +864,8 @@ void add_trial_commands(CLI::App& app, const std::string& command, std::function
                      "is a key of the experiment file, dotted for nested ones: plan.gdi.score=max_deviation,"
                      "free_fraction  k.max=8,12  attempt.grip_force_n=40,60. Every point runs the same scenes");
   CLI::Option* planners =
-      sw->add_option("--planner", w->planners, "Only these planners (default: each experiment's): " + trial::method_names())
+      sw->add_option("--planner", w->planners, "Only these planners (default: each experiment's; an experiment's band keeps those of its planners "
+                     "that remain): " + trial::method_names())
           ->check([](const std::string& v) {
             return trial::method_from_string(v) ? std::string() : "unknown planner '" + v + "'";
           });

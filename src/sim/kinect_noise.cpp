@@ -565,6 +565,7 @@ void axial_quantise_range_dropout(DepthImage& z, const cv::Mat1f& ratio, const K
   const ZigguratTables tables;
   const double p = config.dropout_probability;
   const double log_keep = std::log1p(-p);  // -inf for p = 1: every gap is 0
+  const auto axial_scale = static_cast<float>(config.axial_scale);
   for_row_blocks(z.rows, [&](int v_begin, int v_end, int block) {
   Random axial(derive_seed(derive_seed(seed, kAxialStream), static_cast<std::uint64_t>(block)));
   std::vector<float> noise(static_cast<std::size_t>(z.cols));
@@ -579,7 +580,7 @@ void axial_quantise_range_dropout(DepthImage& z, const cv::Mat1f& ratio, const K
       // Step 4: kinect_axial_sigma_m, from the angle ratio.
       const float sigma =
           0.0012f + 0.0019f * (z0 - 0.4f) * (z0 - 0.4f) + 0.0001f * r[u] * r[u] * rsqrt(z0);
-      const float zn = z0 + sigma * noise[u];
+      const float zn = z0 + axial_scale * sigma * noise[u];
       // Step 5: k = round(f b s / z), halves up, by truncation.
       const float x = fb_steps / zn;
       const float x_safe = pick(x > 0.0f, pick(x < kMaxSteps, x, kMaxSteps), 0.0f);
@@ -664,6 +665,7 @@ void KinectNoiseConfig::validate() const {
   check_field("dropout_probability", dropout_probability, 0.0, 1.0);
   check_field("lateral_edge_px", lateral_edge_px, 0.0, 8.0);
   check_field("edge_jump_m", edge_jump_m, 0.0, 10.0, true);
+  check_field("axial_scale", axial_scale, 0.0, 5.0);
 }
 
 DepthImage apply_depth_noise(const KinectNoiseConfig& config, const DepthImage& depth, const Intrinsics& K,

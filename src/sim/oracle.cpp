@@ -7,7 +7,9 @@
 #include <map>
 #include <numeric>
 #include <optional>
+#include <string>
 
+#include "binpick/core/planner.hpp"
 #include "core/validate.hpp"
 
 namespace binpick::sim {
@@ -219,6 +221,32 @@ void OracleConfig::validate() const {
   detail::check_int_range("oracle.angles", angles, 4, 360);
 }
 
+double tcp_z_for_pads_at(double centre_z, double top, double deepest, double floor_z, const OracleConfig& config) {
+  return std::max(std::clamp(centre_z + config.tip_below_tcp_m, top - deepest, top - config.min_finger_depth_m),
+                  floor_z + config.floor_clearance_m);
+}
+
+CentreOfMassPads::CentreOfMassPads(const TrialCell& cell, const OracleConfig& config, trial::GraspPlanner* inner)
+    : cell_(cell), config_(config), inner_(inner) {
+  config_.validate();
+}
+
+PlanResult CentreOfMassPads::plan(const PlanConfig& config, const trial::DepthFrame& frame, std::uint64_t seed) {
+  PlanResult result = inner_ ? inner_->plan(config, frame, seed)
+                             : binpick::plan(config, PlanInput{frame.depth, frame.camera, frame.roi}, seed);
+  const std::vector<trial::ObjectView> objects = cell_.objects();
+  const double deepest = std::max(config_.min_finger_depth_m, config.gripper.max_finger_depth_m);
+  for (Grasp& g : result.grasps) {
+    const std::string name = cell_.object_near(g.centre_world_m);
+    for (const trial::ObjectView& v : objects) {
+      if (v.name != name || !std::isfinite(v.position_m.z())) continue;
+      const double top = g.centre_world_m.z();
+      g.finger_depth_m = top - tcp_z_for_pads_at(v.position_m.z(), top, deepest, cell_.workspace().floor_z_m, config_);
+    }
+  }
+  return result;
+}
+
 OraclePlanner::OraclePlanner(const TrialCell& cell, const OracleConfig& config) : cell_(cell), config_(config) {
   config_.validate();
   const mjModel* m = cell.model();
@@ -346,9 +374,9 @@ PlanResult OraclePlanner::plan(const PlanConfig& config, const trial::DepthFrame
     // the object's middle rather than under a round object's equator; within
     // the fingers' reach below the top and never nearer the floor than the
     // attempt allows.
-    const double com_z = std::max(std::clamp(d->xipos[3 * b + 2] + config_.tip_below_tcp_m, top - deepest,
-                                             top - config_.min_finger_depth_m),
-                                  ws.floor_z_m + config_.floor_clearance_m);
+    const double com_z = config_.pads_at_centre_of_mass
+                             ? tcp_z_for_pads_at(d->xipos[3 * b + 2], top, deepest, ws.floor_z_m, config_)
+                             : std::max(top - deepest, ws.floor_z_m + config_.floor_clearance_m);
     const double tcp_z = com_z + shallow * std::max(0.0, top - config_.min_finger_depth_m - com_z);
     const double tip_z = tcp_z - config_.tip_below_tcp_m;
 

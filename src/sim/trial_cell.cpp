@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -51,6 +52,52 @@ void TrialCellConfig::validate() const {
   detail::check_range("cell.limits.max_velocity_rad_s", limits.max_velocity_rad_s, 0.0, 3.15, true);
   detail::check_range("cell.limits.max_acceleration_rad_s2", limits.max_acceleration_rad_s2, 0.0, 40.0, true);
   sleep.validate();
+}
+
+void CellVariation::validate() const {
+  detail::check_range("variation.friction_scale", friction_scale, 0.1, 3.0);
+  detail::check_range("variation.mass_scale", mass_scale, 0.1, 3.0);
+  detail::check_range("variation.noise_scale", noise_scale, 0.0, 5.0);
+  if (!camera_error.matrix().allFinite()) throw std::invalid_argument("variation.camera_error is not finite");
+}
+
+std::string CellVariation::text() const {
+  const double mm = 1000.0 * camera_error.translation().norm();
+  const double deg = Eigen::AngleAxisd(camera_error.linear()).angle() * 180.0 / M_PI;
+  char out[160];
+  std::snprintf(out, sizeof out, "friction x%.2f, mass x%.2f, noise x%.2f, camera %.1f mm %.2f deg", friction_scale,
+                mass_scale, noise_scale, mm, deg);
+  return out;
+}
+
+void CellUncertainty::validate() const {
+  detail::check_int_range("band.draw", draw, 0, 1000000);
+  detail::check_range("band.friction", friction, 0.0, 0.9);
+  detail::check_range("band.mass", mass, 0.0, 0.9);
+  detail::check_range("band.noise", noise, 0.0, 0.9);
+  detail::check_range("band.camera_m", camera_m, 0.0, 0.05);
+  detail::check_range("band.camera_deg", camera_deg, 0.0, 10.0);
+}
+
+CellVariation CellUncertainty::variation() const {
+  validate();
+  CellVariation v;
+  if (draw == 0) return v;
+  // Its own stream, the same for every experiment: draw k is one cell.
+  detail::Rng rng(detail::derive_seed(0xce11'0000ull, static_cast<std::uint64_t>(draw)));
+  v.friction_scale = rng.uniform(1.0 - friction, 1.0 + friction);
+  v.mass_scale = rng.uniform(1.0 - mass, 1.0 + mass);
+  v.noise_scale = rng.uniform(1.0 - noise, 1.0 + noise);
+  Eigen::Vector3d t;
+  for (int i = 0; i < 3; ++i) t[i] = rng.uniform(-camera_m, camera_m);
+  // A uniformly random axis: a direction uniform on the sphere.
+  const double z = rng.uniform(-1.0, 1.0), phi = rng.uniform(0.0, 2.0 * M_PI);
+  const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+  const Eigen::Vector3d axis(r * std::cos(phi), r * std::sin(phi), z);
+  const double angle = rng.uniform(0.0, camera_deg) * M_PI / 180.0;
+  v.camera_error.linear() = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+  v.camera_error.translation() = t;
+  return v;
 }
 
 TrialCell::TrialCell(const SceneSpec& spec, const objects::Catalog& catalog, const TrialCellConfig& config)
@@ -306,12 +353,39 @@ cv::Mat1i TrialCell::object_segmentation() {
   return out;
 }
 
+void TrialCell::vary(const CellVariation& variation) {
+  variation.validate();
+  mjModel* m = model_.get();
+  if (built_friction_.empty()) {
+    built_friction_.assign(m->geom_friction, m->geom_friction + 3 * m->ngeom);
+    built_mass_.assign(m->body_mass, m->body_mass + m->nbody);
+    built_inertia_.assign(m->body_inertia, m->body_inertia + 3 * m->nbody);
+  }
+  // Every geom's sliding friction: a contact's is the larger of its two
+  // geoms' (MuJoCo's default mixing), so every contact's scales alike.
+  for (int g = 0; g < m->ngeom; ++g) m->geom_friction[3 * g] = variation.friction_scale * built_friction_[3 * g];
+  for (const int b : object_bodies_) {
+    m->body_mass[b] = variation.mass_scale * built_mass_[b];
+    for (int k = 0; k < 3; ++k) m->body_inertia[3 * b + k] = variation.mass_scale * built_inertia_[3 * b + k];
+  }
+  // The constants that follow from the masses (subtree masses, the
+  // constraints' inverse weights), computed at qpos0 in data of their own:
+  // mj_setConst overwrites its mjData's state.
+  mjData* scratch = mj_makeData(m);
+  mj_setConst(m, scratch);
+  mj_deleteData(scratch);
+  variation_ = variation;
+}
+
 trial::DepthFrame TrialCell::capture() {
   const Frame frame = renderer_->render(model_.get(), view(), camera_, {true, false, false});
   trial::DepthFrame out;
-  out.depth = synth::apply_depth_noise(config_.noise, frame.depth, camera_model_.intrinsics,
+  synth::KinectNoiseConfig noise = config_.noise;
+  noise.axial_scale *= variation_.noise_scale;
+  out.depth = synth::apply_depth_noise(noise, frame.depth, camera_model_.intrinsics,
                                        detail::derive_seed(config_.noise_seed, frames_++));
   out.camera = camera_model_;
+  out.camera.X_world_camera = variation_.camera_error * camera_model_.X_world_camera;
   out.roi = roi_;
   return out;
 }

@@ -8,10 +8,35 @@ PlanConfig Method::configure(PlanConfig plan) const {
   return plan;
 }
 
+std::string to_string(Execution e) {
+  switch (e) {
+    case Execution::kOwn: return "own";
+    case Execution::kGdi: return "gdi";
+    case Execution::kOracle: return "oracle";
+    case Execution::kLineLength: return "line_length";
+  }
+  return "?";
+}
+
+bool Method::pads_at_centre_of_mass() const {
+  return execution == Execution::kOracle || (execution == Execution::kOwn && oracle);
+}
+
 AttemptConfig Method::configure(AttemptConfig attempt) const {
-  // The oracle and GDI+ plan the opening (the object's width as each sees
-  // it): the gripper opens to it and the margin, not to its full stroke.
-  if (oracle || planner == PlannerKind::kGdiPlus) attempt.open_fully = false;
+  switch (execution) {
+    case Execution::kOwn:
+      // The oracle and GDI+ plan the opening (the object's width as each
+      // sees it): the gripper opens to it and the margin, not to its full
+      // stroke.
+      if (oracle || planner == PlannerKind::kGdiPlus) attempt.open_fully = false;
+      break;
+    case Execution::kGdi: attempt.open_fully = true; break;
+    case Execution::kOracle: attempt.open_fully = false; break;
+    case Execution::kLineLength:
+      attempt.open_fully = false;
+      attempt.opening_margin_m = 0.0;
+      break;
+  }
   return attempt;
 }
 
@@ -62,6 +87,12 @@ std::vector<Method> all_methods() {
       "gdi_share_noise_free with stages 1-4 replaced by the true segmentation (a cluster per visible object, "
       "its pixels' axis)";
   out.push_back(segmented);
+  Method segmented_noisy = share;
+  segmented_noisy.name = "gdi_share_true_segmentation_noisy";
+  segmented_noisy.true_segmentation = true;
+  segmented_noisy.description =
+      "gdi_share_true_segmentation on the Kinect V1's noisy depth (stage 5 sees the noise, the segmentation does not)";
+  out.push_back(segmented_noisy);
   // The failure memory's rows: grasps within 30 mm of a failed one's palm
   // point (about where the 22 mm wide fingers would land again) go last for
   // the next 3 trials ("for a few", issue 10 item 6).
@@ -78,6 +109,26 @@ std::vector<Method> all_methods() {
       "gdi_share under binpick's first protocol: the top 5 ranked, at most 2 x objects + 2 trials (unless the "
       "experiment says), stopped after the experiment's failures in a row";
   out.push_back(share_capped);
+  Method rank1 = share;
+  rank1.name = "gdi_share_rank1";
+  rank1.top_n = 1;
+  rank1.description =
+      "gdi_share executing rank 1 only: a plan whose rank 1 fails the checks is not a trial, the next plan sees a "
+      "fresh frame";
+  out.push_back(rank1);
+  Method line = share;
+  line.name = "gdi_share_lv_opening";
+  line.execution = Execution::kLineLength;
+  line.description = "gdi_share opening the fingers to l_v (the planned line in metres at the palm's depth), not the "
+                     "full stroke";
+  out.push_back(line);
+  Method share_oracle_exec = share;
+  share_oracle_exec.name = "gdi_share_oracle_execution";
+  share_oracle_exec.execution = Execution::kOracle;
+  share_oracle_exec.description =
+      "gdi_share's grasp executed as the oracle's: opened to l_v + the margin, the pads at the true centre of mass's "
+      "height";
+  out.push_back(share_oracle_exec);
   Method oracle;
   oracle.name = "oracle";
   oracle.oracle = true;
@@ -88,6 +139,13 @@ std::vector<Method> all_methods() {
   oracle_memory.memory = memory;
   oracle_memory.description = "the oracle with a failure memory (" + memory.text() + ")";
   out.push_back(oracle_memory);
+  Method oracle_gdi_exec = oracle;
+  oracle_gdi_exec.name = "oracle_gdi_execution";
+  oracle_gdi_exec.execution = Execution::kGdi;
+  oracle_gdi_exec.description =
+      "the oracle's grasp executed as GDI's: the full stroke, the fingertips as deep as they are free up to the "
+      "gripper's reach";
+  out.push_back(oracle_gdi_exec);
   return out;
 }
 

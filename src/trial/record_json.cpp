@@ -132,10 +132,23 @@ AttemptRecord attempt_from_json(const json& j) {
 json run_record_json(const RunRecord& run) {
   json attempts = json::array();
   for (const AttemptRecord& a : run.attempts) attempts.push_back(attempt_json(a));
+  json samples = json::array();
+  for (const ObjectSamples& o : run.first_samples)
+    samples.push_back({{"object", o.object},
+                       {"top_m", number(o.top_m)},
+                       {"pixels", o.pixels},
+                       {"sampled", o.sampled},
+                       {"kept", o.kept},
+                       {"centre_invalid", o.centre_invalid},
+                       {"below_margin", o.below_margin},
+                       {"end_invalid", o.end_invalid},
+                       {"ends_differ", o.ends_differ},
+                       {"grasps", o.grasps}});
   return {{"experiment", run.experiment},
           {"planner", run.planner},
           {"repeat", run.repeat},
           {"scene_seed", run.scene_seed},
+          {"cell_draw", run.cell_draw},
           {"objects", run.objects},
           {"limits",
            {{"protocol", to_string(run.limits.protocol)},
@@ -150,6 +163,7 @@ json run_record_json(const RunRecord& run) {
             {"median_gap_m", number(run.layout.median_gap_m)},
             {"min_wall_m", number(run.layout.min_wall_m)}}},
           {"wall_s", number(run.wall_s)},
+          {"first_samples", samples},
           {"attempts", attempts}};
 }
 
@@ -159,6 +173,7 @@ RunRecord run_record_from_json(const json& j) {
   run.planner = get_string(j, "planner");
   run.repeat = static_cast<int>(get_int(j, "repeat"));
   run.scene_seed = get_u64(j, "scene_seed");
+  if (j.contains("cell_draw")) run.cell_draw = static_cast<int>(get_int(j, "cell_draw"));  // records before the band: 0
   run.objects = static_cast<int>(get_int(j, "objects"));
   const json& l = field(j, "limits");
   // Records from before the protocols were named ran the failure cap.
@@ -192,6 +207,29 @@ RunRecord run_record_from_json(const json& j) {
     }
   }
   run.wall_s = get_double(j, "wall_s");
+  if (j.contains("first_samples")) {  // records from before it have none
+    const json& samples = field(j, "first_samples");
+    if (!samples.is_array()) bad("first_samples", "expected a list of objects, got " + samples.dump());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const json& o = samples[i];
+      try {
+        ObjectSamples s;
+        s.object = get_string(o, "object");
+        s.top_m = get_double(o, "top_m");
+        s.pixels = static_cast<int>(get_int(o, "pixels"));
+        s.sampled = static_cast<int>(get_int(o, "sampled"));
+        s.kept = static_cast<int>(get_int(o, "kept"));
+        s.centre_invalid = static_cast<int>(get_int(o, "centre_invalid"));
+        s.below_margin = static_cast<int>(get_int(o, "below_margin"));
+        s.end_invalid = static_cast<int>(get_int(o, "end_invalid"));
+        s.ends_differ = static_cast<int>(get_int(o, "ends_differ"));
+        s.grasps = static_cast<int>(get_int(o, "grasps"));
+        run.first_samples.push_back(s);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("first_samples[" + std::to_string(i) + "]." + e.what());
+      }
+    }
+  }
   const json& attempts = field(j, "attempts");
   if (!attempts.is_array()) bad("attempts", "expected a list of attempts");
   for (std::size_t i = 0; i < attempts.size(); ++i) {

@@ -89,7 +89,7 @@ json jnumber(double v) { return std::isfinite(v) ? json(v) : json(); }
 // ---------------------------------------------------------------- attempt log
 
 std::vector<std::string> attempt_header(bool with_timing) {
-  std::vector<std::string> h = {"experiment", "planner", "repeat",     "scene_seed", "attempt",
+  std::vector<std::string> h = {"experiment", "planner", "repeat",     "scene_seed", "cell_draw", "attempt",
                                 "seed",       "outcome", "reason",     "target",     "object",
                                 "rank",       "score",
                                 "grasp_x_m",  "grasp_y_m", "grasp_z_m", "yaw_rad",   "opening_m",
@@ -110,6 +110,7 @@ std::vector<std::string> attempt_fields(const RunRecord& run, const AttemptRecor
                                 attempt_planner(run, a),
                                 std::to_string(run.repeat),
                                 std::to_string(run.scene_seed),
+                                std::to_string(run.cell_draw),
                                 std::to_string(a.attempt),
                                 std::to_string(a.seed),
                                 to_string(a.outcome),
@@ -207,11 +208,16 @@ const std::vector<std::string> kTable12Order = {"gdi",
                                                 "gdi_share",
                                                 "gdi_share_noise_free",
                                                 "gdi_share_true_segmentation",
+                                                "gdi_share_true_segmentation_noisy",
                                                 "gdi_share_memory",
                                                 "gdi_share_failure_cap",
+                                                "gdi_share_rank1",
+                                                "gdi_share_lv_opening",
+                                                "gdi_share_oracle_execution",
                                                 "gdi_plus",
                                                 "oracle",
                                                 "oracle_memory",
+                                                "oracle_gdi_execution",
                                                 "random",
                                                 "centroid",
                                                 "min_eigen_axis",
@@ -226,11 +232,16 @@ const std::vector<std::string> kTable3Order = {"random",
                                                "gdi_share",
                                                "gdi_share_noise_free",
                                                "gdi_share_true_segmentation",
+                                               "gdi_share_true_segmentation_noisy",
                                                "gdi_share_memory",
                                                "gdi_share_failure_cap",
+                                               "gdi_share_rank1",
+                                               "gdi_share_lv_opening",
+                                               "gdi_share_oracle_execution",
                                                "gdi_plus",
                                                "oracle",
-                                               "oracle_memory"};
+                                               "oracle_memory",
+                                               "oracle_gdi_execution"};
 
 bool is_gdi(const std::string& planner) { return planner.rfind("gdi", 0) == 0; }
 /// A form of the paper's GDI (GDI+ is binpick's, not the paper's).
@@ -603,6 +614,7 @@ std::string attempts_jsonl(const ReportProvenance& provenance, const std::vector
                    {"planner", attempt_planner(run, a)},
                    {"repeat", run.repeat},
                    {"scene_seed", run.scene_seed},
+                   {"cell_draw", run.cell_draw},
                    {"attempt", a.attempt},
                    {"seed", a.seed},
                    {"outcome", to_string(a.outcome)},
@@ -633,16 +645,30 @@ std::string attempts_jsonl(const ReportProvenance& provenance, const std::vector
 
 std::string runs_csv(const ReportProvenance& provenance, const std::vector<RunRecord>& runs) {
   std::string s = csv_provenance(provenance);
-  s += csv_line({"experiment", "planner", "repeat", "scene_seed", "objects", "NoT", "OP", "MT", "cleared", "alpha",
-                 "beta", "attempts", "successes", "GSR", "DR", "end", "error", "wall_s"});
+  s += csv_line({"experiment", "planner", "repeat", "scene_seed", "cell_draw", "objects", "NoT", "OP", "MT", "cleared",
+                 "alpha", "beta", "attempts", "successes", "GSR", "DR", "end", "error", "wall_s"});
   for (const RunRecord& run : runs) {
     const RunMetrics m = metrics(run);
     s += csv_line({run.experiment, run.planner, std::to_string(run.repeat), std::to_string(run.scene_seed),
-                   std::to_string(run.objects), std::to_string(m.not_), std::to_string(m.op), std::to_string(m.mt),
+                   std::to_string(run.cell_draw), std::to_string(run.objects), std::to_string(m.not_), std::to_string(m.op), std::to_string(m.mt),
                    m.cleared ? "true" : "false", fixed(m.alpha, 6), fixed(m.beta, 6), std::to_string(m.attempts),
                    std::to_string(m.successes), fixed(m.gsr, 6), fixed(m.dr, 6), to_string(run.end), run.error,
                    fixed(run.wall_s, 3)});
   }
+  return s;
+}
+
+std::string samples_csv(const ReportProvenance& provenance, const std::vector<RunRecord>& runs) {
+  std::string s = csv_provenance(provenance);
+  s += csv_line({"experiment", "planner", "repeat", "scene_seed", "object", "top_m", "pixels", "sampled", "kept",
+                 "centre_invalid", "below_margin", "end_invalid", "ends_differ", "grasps"});
+  for (const RunRecord& run : runs)
+    for (const ObjectSamples& o : run.first_samples)
+      s += csv_line({run.experiment, run.planner, std::to_string(run.repeat), std::to_string(run.scene_seed), o.object,
+                     std::isfinite(o.top_m) ? fixed(o.top_m, 4) : "", std::to_string(o.pixels),
+                     std::to_string(o.sampled), std::to_string(o.kept), std::to_string(o.centre_invalid),
+                     std::to_string(o.below_margin), std::to_string(o.end_invalid), std::to_string(o.ends_differ),
+                     std::to_string(o.grasps)});
   return s;
 }
 
@@ -718,6 +744,113 @@ std::string gdi_plus_targets(const std::string& table, const std::map<std::strin
   return s;
 }
 
+/// A paired combination of rows: per (experiment, repeat) that every row
+/// has, the sum of coefficient x alpha [pp]; mean ± 95% CI over those runs.
+MeanCi paired_sum(const std::map<std::string, PairedRuns>& by,
+                  const std::vector<std::pair<double, std::string>>& terms) {
+  std::vector<double> v;
+  const PairedRuns& first = by.at(terms.front().second);
+  for (const auto& [key, m] : first) {
+    double sum = 0.0;
+    bool all = true;
+    for (const auto& [coefficient, method] : terms) {
+      const auto it = by.at(method).find(key);
+      if (it == by.at(method).end()) {
+        all = false;
+        break;
+      }
+      sum += coefficient * 100.0 * it->second.alpha;
+    }
+    if (all) v.push_back(sum);
+  }
+  return mean_ci95(v);
+}
+
+/// The gap from the oracle to gdi_share split into measured steps that add
+/// up: execution and grasp choice from the 2 x 2 of the cross rows, each the
+/// average of its two orders (so that neither depends on which came first),
+/// and the grasp choice under GDI's execution split into stage 5, stages
+/// 1-4 and the noise, the last two averaged over their orders. "" when a row
+/// it needs did not run.
+std::string both_orders_ledger(const std::map<std::string, PairedRuns>& by, double paper_alpha) {
+  const std::string O = "oracle", Og = "oracle_gdi_execution", Go = "gdi_share_oracle_execution", G = "gdi_share";
+  for (const std::string& m : {O, Og, Go, G})
+    if (!by.count(m)) return "";
+  const bool perception = by.count("gdi_share_true_segmentation") && by.count("gdi_share_true_segmentation_noisy") &&
+                          by.count("gdi_share_noise_free");
+  const std::string T = "gdi_share_true_segmentation", Tn = "gdi_share_true_segmentation_noisy",
+                    N = "gdi_share_noise_free";
+  // Every step over the runs all of its rows have: the steps below add up
+  // exactly on the runs every row has.
+  std::vector<std::string> rows = {O, Og, Go, G};
+  if (perception) rows.insert(rows.end(), {T, Tn, N});
+  std::map<std::string, PairedRuns> common;
+  for (const auto& [key, m] : by.at(O)) {
+    bool all = true;
+    for (const std::string& r : rows) all = all && by.at(r).count(key);
+    if (all)
+      for (const std::string& r : rows) common[r][key] = by.at(r).at(key);
+  }
+  if (common.empty()) return "";
+  const auto step = [&](const std::vector<std::pair<double, std::string>>& terms) {
+    return ci_text(paired_sum(common, terms), 1);
+  };
+  const MeanCi oracle = paired_sum(common, {{1.0, O}});
+  const MeanCi total = paired_sum(common, {{1.0, G}, {-1.0, O}});
+  const MeanCi execution = paired_sum(common, {{0.5, Og}, {-0.5, O}, {0.5, G}, {-0.5, Go}});
+  const MeanCi choice = paired_sum(common, {{0.5, Go}, {-0.5, O}, {0.5, G}, {-0.5, Og}});
+  const MeanCi orders = paired_sum(common, {{1.0, G}, {-1.0, Go}, {-1.0, Og}, {1.0, O}});
+  std::string s =
+      "\n### The gap from the oracle to `gdi_share`, in steps measured in both orders\n\n"
+      "Execution: how wide the fingers open and how deep the pads go (the oracle's: its planned width + 20 mm, the "
+      "pads at the centre of mass's height; GDI's: the full stroke, the fingertips as deep as they are free up to "
+      "the gripper's reach). Grasp choice: which grasp (where, which way), with the perception that found it. The "
+      "cross rows execute each grasp the other's way; a step measured with either row as its start is averaged "
+      "over the two, so the steps add up to the total whatever their order. Paired over the " +
+      std::to_string(common.begin()->second.size()) +
+      " runs that every row below has (mean ± 95% CI of the per-run sums).\n\n";
+  MdTable t({"Step", "Rows", "alpha or change (pp)"}, {false, false, true});
+  t.add({"the oracle on these runs", "`oracle`", ci_text(oracle, 1)});
+  t.add({"execution, the oracle's -> GDI's (mean of the two orders)",
+         "½ (`oracle_gdi_execution` − `oracle`) + ½ (`gdi_share` − `gdi_share_oracle_execution`)",
+         ci_text(execution, 1)});
+  t.add({"  with the oracle's grasp", "`oracle_gdi_execution` − `oracle`", step({{1.0, Og}, {-1.0, O}})});
+  t.add({"  with GDI's grasp", "`gdi_share` − `gdi_share_oracle_execution`", step({{1.0, G}, {-1.0, Go}})});
+  t.add({"grasp choice, the oracle's -> GDI's (mean of the two orders)",
+         "½ (`gdi_share_oracle_execution` − `oracle`) + ½ (`gdi_share` − `oracle_gdi_execution`)",
+         ci_text(choice, 1)});
+  t.add({"  under the oracle's execution", "`gdi_share_oracle_execution` − `oracle`", step({{1.0, Go}, {-1.0, O}})});
+  t.add({"  under GDI's execution", "`gdi_share` − `oracle_gdi_execution`", step({{1.0, G}, {-1.0, Og}})});
+  if (perception) {
+    t.add({"    of which stage 5 on the true segmentation, noise-free (one order: the oracle has no perception)",
+           "`gdi_share_true_segmentation` − `oracle_gdi_execution`", step({{1.0, T}, {-1.0, Og}})});
+    t.add({"    of which stages 1-4 instead of the true segmentation (mean over noise-free and noisy)",
+           "½ (`gdi_share_noise_free` − `gdi_share_true_segmentation`) + ½ (`gdi_share` − "
+           "`gdi_share_true_segmentation_noisy`)",
+           step({{0.5, N}, {-0.5, T}, {0.5, G}, {-0.5, Tn}})});
+    t.add({"    of which the Kinect V1's noise (mean over true and found segmentation)",
+           "½ (`gdi_share_true_segmentation_noisy` − `gdi_share_true_segmentation`) + ½ (`gdi_share` − "
+           "`gdi_share_noise_free`)",
+           step({{0.5, Tn}, {-0.5, T}, {0.5, G}, {-0.5, N}})});
+  }
+  t.add({"total, the oracle -> `gdi_share` (= execution + grasp choice)", "`gdi_share` − `oracle`", ci_text(total, 1)});
+  t.add({"the two orders differ by (the interaction)",
+         "(`gdi_share` − `gdi_share_oracle_execution`) − (`oracle_gdi_execution` − `oracle`)", ci_text(orders, 1)});
+  s += t.str();
+  s += "\nWhat these runs measured: from the oracle's " + fixed(oracle.mean, 1) + " % to `gdi_share`'s " +
+       fixed(oracle.mean + total.mean, 1) + " % (" + fixed(total.mean, 1) + " pp), the execution accounts for " +
+       ci_text(execution, 1) + " pp and the grasp choice for " + ci_text(choice, 1) +
+       " pp, each the mean of its two orders (the orders differ by " + ci_text(orders, 1) +
+       " pp). The grasp choice is split further under GDI's execution only: stages 1-4 and the noise were not run "
+       "with the oracle's execution, and the interaction is not assigned to any one of them.";
+  if (std::isfinite(paper_alpha))
+    s += " The paper's real cell is " + fixed(paper_alpha - oracle.mean, 1) +
+         " pp from this cell's oracle on these runs: a difference of means between two cells, not a measured step; "
+         "what makes it up (the cell, its objects, the protocol as read) is not measured here.";
+  s += "\n";
+  return s;
+}
+
 }  // namespace
 
 std::string gap_markdown(const ReportProvenance& provenance, const std::vector<ExperimentSummaryInput>& experiments) {
@@ -750,6 +883,14 @@ std::string gap_markdown(const ReportProvenance& provenance, const std::vector<E
       {"gdi_share_failure_cap", "protocol: gdi_share under the failure cap",
        "binpick's first protocol instead of the paper's: the top 5 ranked instead of every cluster, at most 2 n + 2 "
        "trials instead of 3 n (unless the experiment says), stopped after the experiment's failures in a row; change "
+       "from `gdi_share`",
+       "gdi_share"},
+      {"gdi_share_rank1", "protocol: gdi_share executing rank 1 only",
+       "a plan whose rank 1 fails the checks is not a trial (the next plan sees a fresh frame) instead of falling "
+       "back to the next ranks; change from `gdi_share`",
+       "gdi_share"},
+      {"gdi_share_lv_opening", "execution: gdi_share opening to l_v",
+       "the fingers open to l_v (the planned line in metres at the palm's depth) instead of the full stroke; change "
        "from `gdi_share`",
        "gdi_share"},
       {"gdi_plus", "beyond the paper: GDI+ (the metric gripper), Kinect V1 noise",
@@ -870,6 +1011,7 @@ std::string gap_markdown(const ReportProvenance& provenance, const std::vector<E
         plus_failed += (plus_failed.empty() ? "" : ", ") + outcome + " " + fixed(-100.0 * minus_count / trials, 1) + " %";
     }
     s += gdi_plus_targets(table, by, plus_failed);
+    s += both_orders_ledger(by, paper_alpha.empty() ? NAN : mean_ci95(paper_alpha).mean);
   }
   return s;
 }
@@ -980,6 +1122,94 @@ std::string experiments_markdown(const ReportProvenance& provenance,
   return s;
 }
 
+namespace {
+
+/// "## Where the sampled poses went": the first plans' sample census of
+/// gdi_share in Tables I and II, pooled per arrangement and per object height
+/// (standing bottles and cans against what lies low); "" without one.
+std::string samples_table(const std::vector<ExperimentSummaryInput>& experiments) {
+  constexpr double kTall = 0.08;  // [m]: a standing bottle or can, not a lying object
+  struct Pool {
+    int objects = 0, sampled = 0, kept = 0, centre_invalid = 0, below_margin = 0, end_invalid = 0, ends_differ = 0;
+    int none_kept = 0, no_grasp = 0;
+  };
+  std::map<std::pair<std::string, bool>, Pool> pools;  // (arrangement, tall) -> counts
+  for (const auto& e : experiments) {
+    if (e.table != "I" && e.table != "II") continue;
+    for (const RunRecord& run : e.runs) {
+      if (run.planner != "gdi_share" || run.first_samples.empty()) continue;
+      for (const ObjectSamples& o : run.first_samples) {
+        Pool& p = pools[{e.arrangement, std::isfinite(o.top_m) && o.top_m >= kTall}];
+        ++p.objects;
+        p.sampled += o.sampled;
+        p.kept += o.kept;
+        p.centre_invalid += o.centre_invalid;
+        p.below_margin += o.below_margin;
+        p.end_invalid += o.end_invalid;
+        p.ends_differ += o.ends_differ;
+        p.none_kept += o.kept == 0;
+        p.no_grasp += o.grasps == 0;
+      }
+    }
+  }
+  if (pools.empty()) return "";
+  std::string s = "\n## Where the sampled poses went\n\n";
+  s += "`gdi_share`'s first plan of every Table I and II run, per object the Kinect saw in the task-space (the "
+       "simulation's true segmentation): the poses of stage 1 whose centre pixel shows the object, and what stage 2 "
+       "made of them. Level 1: no depth at the centre, or the centre not 25 mm above the background; level 2: an "
+       "end point off the image or without depth (a Kinect shadow or dropout), or the ends' depths more than the "
+       "threshold apart. Standing: the object's top at its centre of mass at least 80 mm above the floor. "
+       "Per run and object: `samples.csv`.\n\n";
+  MdTable t({"Arrangement", "Objects", "object-frames", "poses on them", "kept (%)", "L1 no depth (%)",
+             "L1 below margin (%)", "L2 end without depth (%)", "L2 ends differ (%)", "no pose kept", "no ranked grasp"},
+            {false, false, true, true, true, true, true, true, true, true, true});
+  const auto pct = [](int n, int of) { return of ? fixed(100.0 * n / of, 1) : kDash; };
+  for (const auto& [key, p] : pools) {
+    t.add({key.first, key.second ? "standing (top >= 80 mm)" : "lower", std::to_string(p.objects),
+           std::to_string(p.sampled), pct(p.kept, p.sampled), pct(p.centre_invalid, p.sampled),
+           pct(p.below_margin, p.sampled), pct(p.end_invalid, p.sampled), pct(p.ends_differ, p.sampled),
+           std::to_string(p.none_kept) + " (" + pct(p.none_kept, p.objects) + " %)",
+           std::to_string(p.no_grasp) + " (" + pct(p.no_grasp, p.objects) + " %)"});
+  }
+  s += t.str();
+  return s;
+}
+
+/// "## The cell's uncertainty": band_stats() as a table, "" without band runs.
+std::string band_table(const std::vector<ExperimentSummaryInput>& experiments) {
+  const std::vector<BandStats> bands = band_stats(experiments);
+  if (bands.empty()) return "";
+  std::string s = "\n## The cell's uncertainty\n\n";
+  std::vector<std::string> declared;
+  for (const auto& e : experiments)
+    if (!e.band_runs.empty() && !e.band.empty()) add_unique(declared, e.band);
+  s += "A real cell differs from this one in ways nobody measured. Each row's method ran again on the same scenes "
+       "and seeds in cells drawn from a declared distribution (";
+  for (std::size_t i = 0; i < declared.size(); ++i) s += (i ? "; " : "") + declared[i];
+  s += "; draw k is the same cell in every experiment). A draw's alpha is the nominal alpha plus the mean over "
+       "its scenes of the drawn run's alpha less the nominal run's; the band is the 5th to 95th percentile over "
+       "the draws, beside their median and the point value of the nominal cell. The band holds the runs' own "
+       "chance too (a drawn run differs from its nominal run in its noise and its physics), so it is wider than "
+       "the cell's variation alone.\n\n";
+  MdTable t({"Experiment", "Method", "alpha, nominal (%)", "median (%)", "5-95 % band (%)", "draws x scenes",
+             "paper (%)", "the paper's figure"},
+            {false, false, true, true, true, true, true, false});
+  for (const BandStats& b : bands) {
+    std::string where = kDash;
+    if (b.paper && b.draws > 0)
+      where = *b.paper < b.low ? "below the band" : *b.paper > b.high ? "above the band" : "inside the band";
+    const std::string name = b.experiment.empty() ? "**" + b.label + "**" : b.experiment;
+    t.add({name, b.planner, fixed(100 * b.nominal, 1) + " (n=" + std::to_string(b.nominal_runs) + ")",
+           fixed(100 * b.median, 1), fixed(100 * b.low, 1) + " – " + fixed(100 * b.high, 1),
+           std::to_string(b.draws) + " x " + (b.draws ? std::to_string(b.band_runs / b.draws) : std::string("0")),
+           b.paper ? fixed(100 * *b.paper, 2) : kDash, where});
+  }
+  s += t.str();
+  return s;
+}
+
+}  // namespace
+
 std::string tables_markdown(const ReportProvenance& provenance, const std::vector<ExperimentSummaryInput>& experiments) {
   std::string s = markdown_heading("# binpick results: the tables of Pharswan et al.", provenance);
   s += "<!-- configuration: " + configuration_id(provenance.configuration) + " (experiments.json) -->\n\n";
@@ -989,6 +1219,8 @@ std::string tables_markdown(const ReportProvenance& provenance, const std::vecto
   s += paper_table(experiments, "II", "95.55% (alpha) and 95.83% (beta)");
   s += "\n## Table III — comparison of strategies\n\n";
   s += table3(experiments);
+  s += band_table(experiments);
+  s += samples_table(experiments);
   s += "\n## How the trials went\n\n";
   s += trials_table(experiments);
   s += "\n## The scenes\n\n";
@@ -1031,6 +1263,96 @@ std::vector<Table3Stats> table3_stats(const std::vector<ExperimentSummaryInput>&
                    r.both.ci([](const RunMetrics& m) { return m.gsr; }),
                    r.both.ci([](const RunMetrics& m) { return m.dr; }), d.clutter_fallback.count(planner) > 0,
                    d.separated_fallback.count(planner) > 0, static_cast<int>(r.both.metrics.size()), r.both.errors});
+  }
+  return out;
+}
+
+double quantile(std::vector<double> values, double p) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(values.begin(), values.end());
+  const double h = std::clamp(p, 0.0, 1.0) * static_cast<double>(values.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (h - static_cast<double>(lo)) * (values[hi] - values[lo]);
+}
+
+std::vector<BandStats> band_stats(const std::vector<ExperimentSummaryInput>& experiments) {
+  std::vector<BandStats> out;
+  for (const std::string table : {"I", "II"}) {
+    // (planner) -> pooled over the table: nominal alphas, and per draw the paired shifts.
+    struct Pool {
+      std::vector<double> nominal;
+      std::map<int, std::vector<double>> shifts;
+      std::vector<double> paper;
+    };
+    std::map<std::string, Pool> pooled;
+    std::vector<std::string> order;
+    for (const auto& e : experiments) {
+      if (e.table != table || e.band_runs.empty()) continue;
+      std::map<std::string, std::map<int, double>> nominal;  // planner -> repeat -> alpha
+      for (const RunRecord& run : e.runs)
+        if (run.end != RunEnd::kError) nominal[run.planner][run.repeat] = metrics(run).alpha;
+      std::map<std::string, std::map<int, std::vector<double>>> shifts;  // planner -> draw -> per-scene shifts
+      for (const RunRecord& run : e.band_runs) {
+        if (run.end == RunEnd::kError) continue;
+        const auto n = nominal.find(run.planner);
+        if (n == nominal.end()) continue;
+        const auto r = n->second.find(run.repeat);
+        if (r == n->second.end()) continue;
+        shifts[run.planner][run.cell_draw].push_back(metrics(run).alpha - r->second);
+      }
+      std::vector<std::string> seen;
+      for (const auto& [planner, by_draw] : shifts) seen.push_back(planner);
+      for (const std::string& planner : ordered_planners(seen, kTable12Order)) {
+        add_unique(order, planner);
+        BandStats b;
+        b.table = table;
+        b.experiment = e.name;
+        b.label = e.label.empty() ? e.name : e.label;
+        b.planner = planner;
+        Pool& pool = pooled[planner];
+        std::vector<double> alphas;
+        for (const auto& [repeat, alpha] : nominal[planner]) alphas.push_back(alpha);
+        pool.nominal.insert(pool.nominal.end(), alphas.begin(), alphas.end());
+        b.nominal = mean_ci95(alphas).mean;
+        b.nominal_runs = static_cast<int>(alphas.size());
+        std::vector<double> values;
+        for (const auto& [draw, d] : shifts[planner]) {
+          values.push_back(b.nominal + mean_ci95(d).mean);
+          b.band_runs += static_cast<int>(d.size());
+          pool.shifts[draw].insert(pool.shifts[draw].end(), d.begin(), d.end());
+        }
+        b.draws = static_cast<int>(values.size());
+        b.median = quantile(values, 0.5);
+        b.low = quantile(values, 0.05);
+        b.high = quantile(values, 0.95);
+        if (e.paper) {
+          b.paper = e.paper->alpha_pct / 100.0;
+          pool.paper.push_back(*b.paper);
+        }
+        out.push_back(b);
+      }
+    }
+    for (const std::string& planner : order) {
+      const Pool& pool = pooled[planner];
+      BandStats b;
+      b.table = table;
+      b.label = "Table " + table + " (pooled)";
+      b.planner = planner;
+      b.nominal = mean_ci95(pool.nominal).mean;
+      b.nominal_runs = static_cast<int>(pool.nominal.size());
+      std::vector<double> values;
+      for (const auto& [draw, d] : pool.shifts) {
+        values.push_back(b.nominal + mean_ci95(d).mean);
+        b.band_runs += static_cast<int>(d.size());
+      }
+      b.draws = static_cast<int>(values.size());
+      b.median = quantile(values, 0.5);
+      b.low = quantile(values, 0.05);
+      b.high = quantile(values, 0.95);
+      if (!pool.paper.empty()) b.paper = mean_ci95(pool.paper).mean;
+      out.push_back(b);
+    }
   }
   return out;
 }

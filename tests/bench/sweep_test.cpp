@@ -151,6 +151,84 @@ TEST(SweepPlan, TheProtocolSetsTheRunsCapAndHowManyGraspsAreOffered) {
   EXPECT_EQ(capped.seed, paper.seed);  // the same stream: paired attempt for attempt
 }
 
+// The band's runs: its planners on its first scenes in each drawn cell,
+// named apart from the nominal runs, their draw in the record.
+TEST(SweepPlan, TheBandRunsItsPlannersOnTheSameScenesInEachDrawnCell) {
+  bench::Experiment e = bench::read_experiment(bench::experiment_path("table2_2_separated_wood_8"));
+  e.repeats = 3;
+  e.planners = {*trial::method_from_string("gdi_share"), *trial::method_from_string("oracle")};
+  e.band.draws = 2;
+  e.band.repeats = 2;
+  e.band.planners = {*trial::method_from_string("gdi_share")};
+  EXPECT_NO_THROW(e.validate());
+  const std::vector<bench::RunJob> jobs = bench::make_jobs({e});
+  ASSERT_EQ(jobs.size(), 3u * 2u + 2u * 2u);
+  std::set<std::string> ids;
+  for (const bench::RunJob& j : jobs) ids.insert(bench::run_id(j));
+  EXPECT_EQ(ids.size(), jobs.size());
+  const bench::RunJob& band = jobs.back();
+  EXPECT_EQ(band.cell_draw, 2);
+  EXPECT_EQ(band.repeat, 1);
+  EXPECT_EQ(band.planner.name, "gdi_share");
+  EXPECT_EQ(band.scene_seed, jobs[2].scene_seed);  // repeat 1's scene
+  EXPECT_EQ(band.run_seed, jobs[2].run_seed);      // and its stream
+  EXPECT_EQ(bench::run_id(band), "table2_2_separated_wood_8__gdi_share__r0001__d0002");
+  // Read back from its JSON; the record keeps its draw.
+  const bench::Experiment back = bench::experiment_from_json(e.to_json(), "test");
+  EXPECT_EQ(back.band.draws, 2);
+  EXPECT_EQ(back.band.planners.size(), 1u);
+  EXPECT_DOUBLE_EQ(back.band.cell.camera_deg, e.band.cell.camera_deg);
+  trial::RunRecord run = sample_run("x", "gdi", 0);
+  run.cell_draw = 7;
+  trial::ObjectSamples census;
+  census.object = "soap_bar_00";
+  census.top_m = 0.033;
+  census.pixels = 900;
+  census.sampled = 40;
+  census.kept = 30;
+  census.centre_invalid = 1;
+  census.below_margin = 2;
+  census.end_invalid = 3;
+  census.ends_differ = 4;
+  census.grasps = 1;
+  run.first_samples = {census};
+  const trial::RunRecord read = trial::run_record_from_json(trial::run_record_json(run));
+  EXPECT_EQ(read.cell_draw, 7);
+  EXPECT_EQ(trial::run_record_json(read), trial::run_record_json(run));
+  ASSERT_EQ(read.first_samples.size(), 1u);
+  EXPECT_EQ(read.first_samples[0].ends_differ, 4);
+  nlohmann::json j = trial::run_record_json(run);
+  j.erase("cell_draw");  // a record from before the band: the nominal cell
+  j.erase("first_samples");
+  EXPECT_EQ(trial::run_record_from_json(j).cell_draw, 0);
+  EXPECT_TRUE(trial::run_record_from_json(j).first_samples.empty());
+  j["first_samples"] = nlohmann::json::array({{{"object", "x"}}});
+  try {
+    trial::run_record_from_json(j);
+    ADD_FAILURE() << "accepted a census without its counts";
+  } catch (const std::invalid_argument& err) {
+    EXPECT_NE(std::string(err.what()).find("first_samples[0]."), std::string::npos) << err.what();
+  }
+  // Its bad values name the key.
+  const auto rejects = [&](bench::Experiment x, const std::string& key) {
+    try {
+      x.validate();
+      ADD_FAILURE() << "accepted a bad " << key;
+    } catch (const std::invalid_argument& err) {
+      EXPECT_NE(std::string(err.what()).find(key), std::string::npos) << err.what();
+    }
+  };
+  bench::Experiment bad = e;
+  bad.band.repeats = 4;
+  rejects(bad, "band.repeats");
+  bad = e;
+  bad.band.planners = {*trial::method_from_string("gdi_max")};
+  rejects(bad, "band.planners");
+  bad = e;
+  bad.band.cell.friction = 0.95;
+  rejects(bad, "band.friction");
+}
+
 TEST(SweepPlan, EveryBuiltInExperimentReadsBackFromItsJson) {
   const auto names = bench::experiment_names();
   ASSERT_GE(names.size(), 10u);

@@ -390,6 +390,10 @@ TEST_F(BadInputs, EachGetsOneLineNamingTheFileAndNothingIsWritten) {
        experiment("separation: loose\n")},
       {"experiment: an unknown protocol", trial + "e.yaml", "e.yaml", "limits.protocol",
        experiment("limits: {protocol: vgn}\n")},
+      {"experiment: a band of a planner the experiment does not run", trial + "e.yaml", "e.yaml", "band.planners",
+       experiment("band: {draws: 3, planners: [oracle]}\n")},
+      {"experiment: a band's friction beyond its range", trial + "e.yaml", "e.yaml", "band.friction",
+       experiment("band: {draws: 3, planners: [gdi], friction: 1.5}\n")},
       // Scenes (binpick render).
       {"scene: no such model file", "binpick render --out out --scene nope.xml", "nope.xml", "no such model file",
        nullptr},

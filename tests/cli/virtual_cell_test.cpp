@@ -178,14 +178,14 @@ TEST_F(VirtualCell, AFullTrialThroughTheWireClearsTheTaskSpace) {
   const auto wire = csv_rows(dir_ / "driver" / "attempts.csv");
   const auto sim = csv_rows(dir_ / "trial" / "attempts.csv");
   ASSERT_EQ(wire.size(), sim.size());
-  // Columns: experiment, planner, repeat, scene_seed, attempt, seed, outcome,
-  // reason, target, object, rank, score, grasp x, y, z, yaw, opening, ...
+  // Columns: experiment, planner, repeat, scene_seed, cell_draw, attempt, seed,
+  // outcome, reason, target, object, rank, score, grasp x, y, z, yaw, opening, ...
   for (std::size_t i = 0; i < wire.size(); ++i) {
     SCOPED_TRACE("attempt " + std::to_string(i + 1));
-    for (const int column : {1, 3, 4, 5, 6, 10})
+    for (const int column : {1, 3, 4, 5, 6, 7, 11})
       EXPECT_EQ(wire[i][static_cast<std::size_t>(column)], sim[i][static_cast<std::size_t>(column)]) << column;
-    EXPECT_NEAR(std::stod(wire[i][15]), std::stod(sim[i][15]), 1e-3);  // yaw [rad]
-    for (const int column : {12, 13, 14})
+    EXPECT_NEAR(std::stod(wire[i][16]), std::stod(sim[i][16]), 1e-3);  // yaw [rad]
+    for (const int column : {13, 14, 15})
       EXPECT_NEAR(std::stod(wire[i][static_cast<std::size_t>(column)]), std::stod(sim[i][static_cast<std::size_t>(column)]),
                   0.002);
   }
@@ -233,7 +233,7 @@ TEST_F(VirtualCell, EachFaultEndsInASafeStopWithNoMotionAfterIt) {
     stop_serve();
     const auto attempts = csv_rows(dir_ / "driver" / "attempts.csv");
     ASSERT_FALSE(attempts.empty());
-    EXPECT_EQ(attempts.back()[6], "error");
+    EXPECT_EQ(attempts.back()[7], "error");
     const std::string text = slurp(dir_ / "driver" / "attempts.csv");
     const std::string last = text.substr(text.rfind("\nseparated_red_3,"));
     EXPECT_NE(last.find(reason), std::string::npos) << last;

@@ -250,6 +250,37 @@ TEST(KinectNoise, FlatFloorStdMatchesTheModel) {
   EXPECT_LT(std::abs(mean), 0.0003) << "noise must be unbiased";
 }
 
+// The band's noise scale: 1 leaves the bytes as they were; the axial part
+// of the spread scales with it (the quantisation's does not).
+TEST(KinectNoise, AxialScaleScalesTheAxialSpreadOnly) {
+  const Intrinsics K = centred_intrinsics();
+  const DepthImage clean = floor_at(kHeight);
+  KinectNoiseConfig c = quiet_config();
+  const DepthImage base = apply_depth_noise(c, clean, K, 5);
+  c.axial_scale = 1.0;
+  EXPECT_EQ(cv::norm(apply_depth_noise(c, clean, K, 5), base, cv::NORM_INF), 0.0);
+  const auto spread = [&](double scale) {
+    KinectNoiseConfig s = quiet_config();
+    s.axial_scale = scale;
+    const DepthImage noisy = apply_depth_noise(s, clean, K, 5);
+    double sum = 0.0, sum2 = 0.0;
+    int n = 0;
+    for (int v = 0; v < K.height; ++v)
+      for (int u = 0; u < K.width; ++u) {
+        const double e = static_cast<double>(noisy(v, u)) - clean(v, u);
+        sum += e;
+        sum2 += e * e;
+        ++n;
+      }
+    return std::sqrt(sum2 / n - (sum / n) * (sum / n));
+  };
+  // sqrt((s x 2.739)^2 + 4.856^2 / 12) mm at 1.3 m head-on.
+  EXPECT_NEAR(spread(2.0), std::sqrt(std::pow(2 * 0.002739, 2) + std::pow(0.004856, 2) / 12), 0.0006);
+  EXPECT_LT(spread(0.0), 0.0016);  // the quantisation's 1.4 mm alone
+  c.axial_scale = 6.0;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+}
+
 TEST(KinectNoise, DistinctDepthsAreSpacedByTheQuantisationStep) {
   const DepthImage noisy = apply_depth_noise(quiet_config(), floor_at(kHeight), centred_intrinsics(), 9);
   std::vector<float> values(noisy.begin(), noisy.end());

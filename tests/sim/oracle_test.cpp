@@ -358,5 +358,149 @@ TEST(TrueSegmentation, OneClusterPerVisibleObject) {
   EXPECT_EQ(one->object_near(s.grasps[0].centre_world_m).rfind("soap_bar", 0), 0u);
 }
 
+// GDI's execution of the oracle's grasp: the fingertips as deep as the
+// gripper reaches below the top (here the floor's clearance stops them), not
+// with the pads at the centre of mass: a 33 mm soap bar lying flat.
+TEST(Oracle, WithGdisPadHeightTheFingertipsGoAsDeepAsTheyAreFree) {
+  auto cell = alone("soap_bar", "table", 3);
+  sim::OracleConfig own;
+  sim::OracleConfig gdi = own;
+  gdi.pads_at_centre_of_mass = false;
+  gdi.open_fully = true;
+  const PlanResult a = sim::OraclePlanner(*cell, own).plan(paper_plan(), cell->capture(), 0);
+  const PlanResult b = sim::OraclePlanner(*cell, gdi).plan(paper_plan(), cell->capture(), 0);
+  ASSERT_TRUE(a.ok() && b.ok()) << a.reason << " / " << b.reason;
+  const double top = a.grasps[0].centre_world_m.z();
+  EXPECT_NEAR(a.grasps[0].finger_depth_m, own.min_finger_depth_m, 1e-9);  // its centre is less than 15 mm down
+  EXPECT_NEAR(b.grasps[0].finger_depth_m, top - own.floor_clearance_m, 1e-9);  // down to the floor's clearance
+  EXPECT_NEAR(a.grasps[0].opening_m, b.grasps[0].opening_m, 1e-9);  // the same grasp
+}
+
+// The oracle's execution of another planner's grasp: the pads at the true
+// centre of mass's height of the object under the palm point, within the
+// fingers' reach; a grasp over nothing keeps its own depth.
+TEST(CentreOfMassPads, PutsThePadsAtTheCentreOfMassOfTheObjectUnderThePalm) {
+  auto cell = alone("soap_bar", "table", 3);  // lying flat: its centre of mass 16 mm under its 33 mm top
+  struct Fixed final : trial::GraspPlanner {
+    PlanResult result;
+    PlanResult plan(const PlanConfig&, const trial::DepthFrame&, std::uint64_t) override { return result; }
+  } fixed;
+  const int body = cell->object_bodies()[0];
+  const Eigen::Vector3d com(cell->data()->xipos[3 * body], cell->data()->xipos[3 * body + 1],
+                            cell->data()->xipos[3 * body + 2]);
+  Grasp on;
+  on.centre_world_m = Eigen::Vector3d(com.x(), com.y(), 0.033);
+  on.finger_depth_m = 0.03;
+  Grasp off = on;
+  off.centre_world_m = Eigen::Vector3d(com.x() + 0.3, com.y(), 0.0);
+  fixed.result.grasps = {on, off};
+  sim::OracleConfig oc;
+  sim::CentreOfMassPads pads(*cell, oc, &fixed);
+  const PlanResult r = pads.plan(paper_plan(), cell->capture(), 0);
+  ASSERT_EQ(r.grasps.size(), 2u);
+  // TCP at the centre of mass less the pads' height above it, at least 15 mm under the top.
+  const double tcp_z = std::max(std::min(com.z() + oc.tip_below_tcp_m, 0.033 - oc.min_finger_depth_m), 0.033 - 0.04);
+  EXPECT_NEAR(r.grasps[0].finger_depth_m, 0.033 - tcp_z, 1e-9);
+  EXPECT_NEAR(r.grasps[0].finger_depth_m, oc.min_finger_depth_m, 1e-9);  // a 33 mm soap: its centre is above 15 mm down
+  EXPECT_DOUBLE_EQ(r.grasps[1].finger_depth_m, 0.03);
+  EXPECT_NEAR(sim::tcp_z_for_pads_at(0.10, 0.20, 0.04, 0.0, oc), 0.16, 1e-12);  // reach: 40 mm under the top
+  EXPECT_NEAR(sim::tcp_z_for_pads_at(0.19, 0.20, 0.04, 0.0, oc), 0.185, 1e-12);  // at least 15 mm under it
+  EXPECT_NEAR(sim::tcp_z_for_pads_at(0.15, 0.17, 0.04, 0.0, oc), 0.155, 1e-12);  // the centre + 6 mm
+  EXPECT_NEAR(sim::tcp_z_for_pads_at(-0.1, 0.01, 0.04, 0.0, oc), oc.floor_clearance_m, 1e-12);
+}
+
+// Draw 0 is the nominal cell; draw k the same variation wherever it is
+// drawn, within the declared ranges; vary() scales the model as built, keeps
+// the state and hands the planner the camera pose off by the error.
+TEST(CellVariation, DrawsWithinTheDeclaredRangesAndVariesTheCell) {
+  sim::CellUncertainty u;
+  const sim::CellVariation none = u.variation();
+  EXPECT_EQ(none.friction_scale, 1.0);
+  EXPECT_TRUE(none.camera_error.isApprox(Eigen::Isometry3d::Identity()));
+  std::set<double> frictions;
+  for (int k = 1; k <= 50; ++k) {
+    u.draw = k;
+    const sim::CellVariation v = u.variation();
+    EXPECT_GE(v.friction_scale, 0.7);
+    EXPECT_LE(v.friction_scale, 1.3);
+    EXPECT_GE(v.mass_scale, 0.8);
+    EXPECT_LE(v.mass_scale, 1.2);
+    EXPECT_GE(v.noise_scale, 0.7);
+    EXPECT_LE(v.noise_scale, 1.3);
+    EXPECT_LE(v.camera_error.translation().cwiseAbs().maxCoeff(), 0.003);
+    EXPECT_LE(Eigen::AngleAxisd(v.camera_error.linear()).angle(), 1.0 * M_PI / 180.0 + 1e-12);
+    EXPECT_EQ(u.variation().text(), v.text());  // the same draw again
+    frictions.insert(v.friction_scale);
+  }
+  EXPECT_EQ(frictions.size(), 50u);
+  u.friction = 1.5;
+  EXPECT_THROW(u.variation(), std::invalid_argument);
+
+  auto cell = alone("soap_bar", "table", 3);
+  const int body = cell->object_bodies()[0];
+  const double mass = cell->model()->body_mass[body];
+  const double friction = cell->model()->geom_friction[0];
+  const std::vector<double> qpos(cell->data()->qpos, cell->data()->qpos + cell->model()->nq);
+  sim::CellVariation v;
+  v.friction_scale = 1.2;
+  v.mass_scale = 0.9;
+  v.camera_error.translation() = Eigen::Vector3d(0.002, 0, 0);
+  cell->vary(v);
+  cell->vary(v);  // from the model as built, not twice
+  EXPECT_DOUBLE_EQ(cell->model()->body_mass[body], 0.9 * mass);
+  EXPECT_DOUBLE_EQ(cell->model()->geom_friction[0], 1.2 * friction);
+  EXPECT_EQ(std::vector<double>(cell->data()->qpos, cell->data()->qpos + cell->model()->nq), qpos);
+  const trial::DepthFrame f = cell->capture();
+  EXPECT_NEAR((f.camera.X_world_camera.translation() - cell->kinect_model().X_world_camera.translation()).x(), 0.002,
+              1e-12);
+  cell->vary({});
+  EXPECT_DOUBLE_EQ(cell->model()->body_mass[body], mass);
+  sim::CellVariation bad;
+  bad.mass_scale = 0.0;
+  EXPECT_THROW(cell->vary(bad), std::invalid_argument);
+}
+
+// Where the sampled poses went: every pose on an object is counted once,
+// under stage 2's verdict on it, and every object seen is listed with its
+// height (issue 39 item 5).
+TEST(SampleCensus, CountsEachObjectsPosesByStageTwosVerdict) {
+  sim::SceneGenConfig c;
+  c.environment = "table";
+  c.arrangement = sim::Arrangement::kSeparated;
+  c.objects = 3;
+  c.pool = {"soap_bar", "water_bottle", "baseball"};
+  auto cell = sim::generate_scene(c, catalog(), 4, {});
+  const trial::DepthFrame frame = cell->capture();
+  PlanConfig config = trial::method_from_string("gdi_share")->configure(paper_plan());
+  const PlanResult r = plan(config, PlanInput{frame.depth, frame.camera, frame.roi}, 5);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  const std::vector<trial::ObjectSamples> census = sim::sample_census(*cell, frame, r);
+  ASSERT_EQ(census.size(), 3u);
+  int kept = 0, on_objects = 0, grasps = 0;
+  for (const trial::ObjectSamples& o : census) {
+    SCOPED_TRACE(o.object);
+    EXPECT_GT(o.pixels, 100);
+    EXPECT_GT(o.sampled, 0);
+    EXPECT_EQ(o.kept + o.centre_invalid + o.below_margin + o.end_invalid + o.ends_differ, o.sampled);
+    kept += o.kept;
+    on_objects += o.sampled;
+    grasps += o.grasps;
+    if (o.object.rfind("water_bottle", 0) == 0) {
+      EXPECT_GT(o.top_m, 0.15);  // standing, 21 cm
+    }
+    if (o.object.rfind("soap_bar", 0) == 0) {
+      EXPECT_NEAR(o.top_m, 0.033, 0.005);
+    }
+  }
+  // The floor between them holds the rest of the samples; the survivors are on objects.
+  EXPECT_LT(on_objects, r.counts.sampled);
+  EXPECT_LE(kept, r.counts.survivors);
+  EXPECT_GE(kept, r.counts.survivors * 9 / 10);
+  EXPECT_EQ(grasps, static_cast<int>(r.grasps.size()));
+  // A plan without samples (the oracle's) has no census.
+  sim::OraclePlanner oracle(*cell);
+  EXPECT_TRUE(sim::sample_census(*cell, frame, oracle.plan(paper_plan(), frame, 0)).empty());
+}
+
 }  // namespace
 }  // namespace binpick

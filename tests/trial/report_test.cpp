@@ -1,7 +1,11 @@
 #include "binpick/trial/report.hpp"
 #include "binpick/trial/method.hpp"
+#include "binpick/trial/table_stats.hpp"
 
+#include <algorithm>
 #include <clocale>
+#include <cmath>
+#include <map>
 #include <limits>
 #include <locale>
 #include <sstream>
@@ -117,10 +121,10 @@ TEST(AttemptsCsv, StartsWithProvenanceThenTheColumns) {
   EXPECT_EQ(lines[1],
             "# configuration: sha256:74eb42a25f082f62a665a70b420ef0368ab6a62bc97984c9d7e7bf81b018d6aa (experiments.json)");
   EXPECT_EQ(lines[2],
-            "experiment,planner,repeat,scene_seed,attempt,seed,outcome,reason,target,object,rank,score,grasp_x_m,grasp_y_m,"
+            "experiment,planner,repeat,scene_seed,cell_draw,attempt,seed,outcome,reason,target,object,rank,score,grasp_x_m,grasp_y_m,"
             "grasp_z_m,yaw_rad,opening_m,knocked_out,remaining,moved_m,trial,push,plan_ms,render_ms,attempt_ms,sim_time_s");
   // moved_m is empty where the referee cannot see the objects.
-  EXPECT_EQ(lines[3], "t1,gdi,0,1000,1,78,success,,,box_1,0,0.9877,0.123457,0.000000,0.050000,1.570796,0.085000,0,1,,1,0,"
+  EXPECT_EQ(lines[3], "t1,gdi,0,1000,0,1,78,success,,,box_1,0,0.9877,0.123457,0.000000,0.050000,1.570796,0.085000,0,1,,1,0,"
                       "12.3,9.5,1500.1,4.250");
 }
 
@@ -151,7 +155,7 @@ TEST(AttemptsCsv, QuotesFieldsWithCommasQuotesAndLineBreaks) {
   run.experiment = "#hash";
   const auto lines = lines_of(attempts_csv(provenance(), {run}));
   ASSERT_GE(lines.size(), 5u);
-  EXPECT_EQ(lines[3].rfind("\"#hash\",gdi,0,1000,1,78,unreachable,\"no IK for \"\"pre-grasp\"\", waypoint 2\",,"
+  EXPECT_EQ(lines[3].rfind("\"#hash\",gdi,0,1000,0,1,78,unreachable,\"no IK for \"\"pre-grasp\"\", waypoint 2\",,"
                            "\"line",
                            0),
             0u)
@@ -175,8 +179,8 @@ TEST(AttemptsCsv, SameRecordsGiveTheSameBytes) {
   EXPECT_EQ(attempts_csv(provenance(), runs), attempts_csv(provenance(), copy));
   EXPECT_EQ(attempts_jsonl(provenance(), runs), attempts_jsonl(provenance(), copy));
   EXPECT_EQ(runs_csv(provenance(), runs), runs_csv(provenance(), copy));
-  EXPECT_EQ(tables_markdown(provenance(), {{"t1", "I", "Clutter(Red)", "clutter", std::nullopt, runs}}),
-            tables_markdown(provenance(), {{"t1", "I", "Clutter(Red)", "clutter", std::nullopt, copy}}));
+  EXPECT_EQ(tables_markdown(provenance(), {{"t1", "I", "Clutter(Red)", "clutter", std::nullopt, runs, {}, ""}}),
+            tables_markdown(provenance(), {{"t1", "I", "Clutter(Red)", "clutter", std::nullopt, copy, {}, ""}}));
 }
 
 /// A C++ locale that writes 1.234,5 (decimal comma, grouped thousands).
@@ -189,10 +193,10 @@ struct CommaDecimal : std::numpunct<char> {
 TEST(AttemptsCsv, NumbersIgnoreTheGlobalCppLocale) {
   const std::vector<RunRecord> runs = {run_of("t1", "gdi", 0, 2, "SF", RunEnd::kFailureCap)};
   const std::string before = attempts_csv(provenance(), runs) + runs_csv(provenance(), runs) +
-                             tables_markdown(provenance(), {{"t1", "I", "C", "clutter", std::nullopt, runs}});
+                             tables_markdown(provenance(), {{"t1", "I", "C", "clutter", std::nullopt, runs, {}, ""}});
   const std::locale saved = std::locale::global(std::locale(std::locale::classic(), new CommaDecimal));
   const std::string after = attempts_csv(provenance(), runs) + runs_csv(provenance(), runs) +
-                            tables_markdown(provenance(), {{"t1", "I", "C", "clutter", std::nullopt, runs}});
+                            tables_markdown(provenance(), {{"t1", "I", "C", "clutter", std::nullopt, runs, {}, ""}});
   std::locale::global(saved);
   EXPECT_EQ(before, after);
   EXPECT_NE(before.find(",1500.1,"), std::string::npos);
@@ -228,9 +232,9 @@ TEST(Fingerprint, LeavesOutTimingAndProvenance) {
   const auto lines = lines_of(attempts_fingerprint({a}));
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_EQ(lines[0],
-            "experiment,planner,repeat,scene_seed,attempt,seed,outcome,reason,target,object,rank,score,grasp_x_m,grasp_y_m,"
+            "experiment,planner,repeat,scene_seed,cell_draw,attempt,seed,outcome,reason,target,object,rank,score,grasp_x_m,grasp_y_m,"
             "grasp_z_m,yaw_rad,opening_m,knocked_out,remaining,moved_m,trial,push,sim_time_s");
-  EXPECT_EQ(lines[2], "t1,gdi,0,1000,2,79,slipped,lost while lifting,,,0,0.9877,0.123457,0.000000,0.050000,1.570796,"
+  EXPECT_EQ(lines[2], "t1,gdi,0,1000,0,2,79,slipped,lost while lifting,,,0,0.9877,0.123457,0.000000,0.050000,1.570796,"
                       "0.085000,0,1,,1,0,4.250");
   // A different outcome changes it.
   b.attempts[1].outcome = Outcome::kCollision;
@@ -280,10 +284,10 @@ TEST(RunsCsv, OneLinePerRunWithItsMetrics) {
   ASSERT_EQ(lines.size(), 5u);
   EXPECT_EQ(lines[0].rfind("# binpick 0.1.0 commit abc1234", 0), 0u);
   EXPECT_EQ(lines[2],
-            "experiment,planner,repeat,scene_seed,objects,NoT,OP,MT,cleared,alpha,beta,attempts,successes,GSR,DR,"
-            "end,error,wall_s");
-  EXPECT_EQ(lines[3], "t1,gdi,0,1000,5,5,3,7,true,0.600000,0.714286,7,5,0.714286,1.000000,cleared,,12.500");
-  EXPECT_EQ(lines[4], "t1,gdi,1,1001,3,3,1,9,false,0.333333,0.333333,8,1,0.125000,0.333333,attempt_cap,,12.500");
+            "experiment,planner,repeat,scene_seed,cell_draw,objects,NoT,OP,MT,cleared,alpha,beta,attempts,successes,GSR,"
+            "DR,end,error,wall_s");
+  EXPECT_EQ(lines[3], "t1,gdi,0,1000,0,5,5,3,7,true,0.600000,0.714286,7,5,0.714286,1.000000,cleared,,12.500");
+  EXPECT_EQ(lines[4], "t1,gdi,1,1001,0,3,3,1,9,false,0.333333,0.333333,8,1,0.125000,0.333333,attempt_cap,,12.500");
 }
 
 // ----------------------------------------------------------------- tables
@@ -534,7 +538,7 @@ TEST(GapMarkdown, StepsFromThePaperToGdiInOrderWithPairedChanges) {
   const std::string md = gap_markdown(provenance(), ledger_experiments());
   EXPECT_EQ(md.rfind("# binpick: the gap to the paper", 0), 0u);
   const auto rows = table_rows(md, "## Table I (clutter)");
-  ASSERT_EQ(rows.size(), 11u);  // header + 10 steps
+  ASSERT_EQ(rows.size(), 13u);  // header + 12 steps
   EXPECT_EQ(rows[1][0], "paper (the real cell)");
   EXPECT_EQ(rows[1][2], "100.00");
   EXPECT_EQ(rows[2][0], "oracle, this cell (`oracle`)");
@@ -576,8 +580,12 @@ TEST(GapMarkdown, StepsFromThePaperToGdiInOrderWithPairedChanges) {
   EXPECT_EQ(rows[9][6], "0");
   // GDI+ is paired with gdi_share, the index it replaces: OP 4, 2 (100, 50)
   // against 75, 50: +25 and 0.
-  EXPECT_EQ(rows[10][0], "beyond the paper: GDI+ (the metric gripper), Kinect V1 noise (`gdi_plus`)");
-  EXPECT_EQ(rows[10][3].rfind("12.5 ±", 0), 0u) << rows[10][3];
+  // Nor are the rank-1 and l_v rows.
+  EXPECT_EQ(rows[10][0], "protocol: gdi_share executing rank 1 only (`gdi_share_rank1`)");
+  EXPECT_EQ(rows[11][0], "execution: gdi_share opening to l_v (`gdi_share_lv_opening`)");
+  EXPECT_EQ(rows[11][6], "0");
+  EXPECT_EQ(rows[12][0], "beyond the paper: GDI+ (the metric gripper), Kinect V1 noise (`gdi_plus`)");
+  EXPECT_EQ(rows[12][3].rfind("12.5 ±", 0), 0u) << rows[12][3];
   // Its targets: against the better reading (gdi_share's 62.5 beats
   // gdi_max's 25) and the oracle (100, 75: 0 and -25), and its failures
   // (2 of its 8 trials slipped).
@@ -594,8 +602,10 @@ TEST(GapMarkdown, StepsFromThePaperToGdiInOrderWithPairedChanges) {
             std::string::npos)
       << md;
   // Table II has no runs: its steps are there, unmeasured, and no GDI+ targets.
+  // Without the cross rows there is no both-order ledger.
+  EXPECT_EQ(md.find("in steps measured in both orders"), std::string::npos);
   const auto ii = table_rows(md, "## Table II (separated)");
-  ASSERT_EQ(ii.size(), 11u);
+  ASSERT_EQ(ii.size(), 13u);
   EXPECT_EQ(ii[2][6], "0");
   EXPECT_EQ(md.find("separated: at least 95 %"), std::string::npos);
 }
@@ -643,7 +653,9 @@ TEST(IsolationMarkdown, CountsEachMethodPerEnvironmentAndNamesPoolObjectsBelowTa
 TEST(Methods, NamesReadingsAndStreams) {
   EXPECT_EQ(method_names(),
             "random, centroid, min_eigen_axis, highest_point, gdi, gdi_plus, gdi_max, gdi_share, gdi_share_noise_free, "
-            "gdi_share_true_segmentation, gdi_share_memory, gdi_share_failure_cap, oracle, oracle_memory");
+            "gdi_share_true_segmentation, gdi_share_true_segmentation_noisy, gdi_share_memory, gdi_share_failure_cap, "
+            "gdi_share_rank1, gdi_share_lv_opening, gdi_share_oracle_execution, oracle, oracle_memory, "
+            "oracle_gdi_execution");
   // GDI+ plans the opening, as the oracle: the gripper opens to it, on its own stream.
   const Method plus = *method_from_string("gdi_plus");
   EXPECT_EQ(plus.planner, PlannerKind::kGdiPlus);
@@ -686,6 +698,185 @@ TEST(Methods, NamesReadingsAndStreams) {
   EXPECT_TRUE(segmented.true_segmentation && segmented.noise_free && !segmented.oracle);
   EXPECT_EQ(segmented.configure(p).gdi.score, GdiScore::kFreeFraction);
   EXPECT_EQ(segmented.stream(), share.stream());
+}
+
+
+// The value at the start of a cell ("-18.8 ± 3.1" -> -18.8).
+double leading_number(const std::string& cell) { return std::stod(cell.substr(0, cell.find(' '))); }
+
+TEST(GapMarkdown, BothOrderLedgerAddsUpAndAveragesEachStepOverItsOrders) {
+  // Two scenes of four objects; OP of 4 gives alpha in quarters:
+  //            oracle  oracle_gdi_exec  gdi_share_oracle_exec  gdi_share  true_seg  true_seg_noisy  noise_free
+  // scene 0     100         75                 50                 25          75          50             50
+  // scene 1     100        100                 75                 50         100          75             75
+  const std::map<int, std::string> op = {{4, "SSSS"}, {3, "SSFSS"}, {2, "SFFSS"}, {1, "SFFFSSS"}};
+  const std::vector<std::pair<std::string, std::vector<int>>> rows_op = {
+      {"oracle", {4, 4}},
+      {"oracle_gdi_execution", {3, 4}},
+      {"gdi_share_oracle_execution", {2, 3}},
+      {"gdi_share", {1, 2}},
+      {"gdi_share_true_segmentation", {3, 4}},
+      {"gdi_share_true_segmentation_noisy", {2, 3}},
+      {"gdi_share_noise_free", {2, 3}}};
+  ExperimentSummaryInput e;
+  e.name = "table1_clutter";
+  e.table = "I";
+  e.arrangement = "clutter";
+  e.paper = PaperRow{4, 4, 4, 90, 90};
+  for (const auto& [planner, ops] : rows_op)
+    for (int r = 0; r < 2; ++r) e.runs.push_back(run_of(e.name, planner, r, 4, op.at(ops[r]), RunEnd::kCleared));
+  const std::string md = gap_markdown(provenance(), {e});
+  const auto at = md.find("### The gap from the oracle to `gdi_share`, in steps measured in both orders");
+  ASSERT_NE(at, std::string::npos) << md;
+  const std::string section = md.substr(at, md.find("## Table II") - at);
+  const auto rows = table_rows("## x\n" + section.substr(section.find('\n')), "## x");
+  ASSERT_EQ(rows.size(), 13u) << section;  // header + 12
+  const auto value = [&](const std::string& step) {
+    for (const auto& r : rows)
+      if (r[0] == step) return leading_number(r[2]);
+    ADD_FAILURE() << "no row " << step;
+    return 0.0;
+  };
+  EXPECT_DOUBLE_EQ(value("the oracle on these runs"), 100.0);
+  // Execution: scene 0 (-25 - 25) / 2, scene 1 (0 - 25) / 2: -18.75.
+  EXPECT_NEAR(value("execution, the oracle's -> GDI's (mean of the two orders)"), -18.75, 0.051);
+  EXPECT_NEAR(value("with the oracle's grasp"), -12.5, 1e-9);
+  EXPECT_NEAR(value("with GDI's grasp"), -25.0, 1e-9);
+  // Grasp choice: scene 0 (-50 - 50) / 2, scene 1 (-25 - 50) / 2: -43.75.
+  EXPECT_NEAR(value("grasp choice, the oracle's -> GDI's (mean of the two orders)"), -43.75, 0.051);
+  EXPECT_NEAR(value("under the oracle's execution"), -37.5, 1e-9);
+  EXPECT_NEAR(value("under GDI's execution"), -50.0, 1e-9);
+  // Under GDI's execution: stage 5 0, stages 1-4 -25, noise -25: -50.
+  EXPECT_NEAR(value("of which stage 5 on the true segmentation, noise-free (one order: the oracle has no perception)"),
+              0.0, 1e-9);
+  EXPECT_NEAR(value("of which stages 1-4 instead of the true segmentation (mean over noise-free and noisy)"), -25.0,
+              1e-9);
+  EXPECT_NEAR(value("of which the Kinect V1's noise (mean over true and found segmentation)"), -25.0, 1e-9);
+  // The total is the two steps' sum, whatever the order.
+  EXPECT_NEAR(value("total, the oracle -> `gdi_share` (= execution + grasp choice)"), -62.5, 1e-9);
+  EXPECT_NEAR(value("the two orders differ by (the interaction)"), -12.5, 1e-9);
+  EXPECT_NE(section.find("from the oracle's 100.0 % to `gdi_share`'s 37.5 % (-62.5 pp)"), std::string::npos) << section;
+  EXPECT_NE(section.find("The paper's real cell is -10.0 pp from this cell's oracle"), std::string::npos) << section;
+  // A run that one of the four rows lacks is left out of every step.
+  e.runs.erase(std::remove_if(e.runs.begin(), e.runs.end(),
+                              [](const RunRecord& r) { return r.planner == "gdi_share" && r.repeat == 1; }),
+               e.runs.end());
+  const std::string one = gap_markdown(provenance(), {e});
+  EXPECT_NE(one.find("Paired over the 1 runs that every row below has"), std::string::npos);
+  EXPECT_NE(one.find("(-75.0 pp)"), std::string::npos);
+}
+
+TEST(BandStats, NominalPlusEachDrawsPairedShiftWithPercentiles) {
+  EXPECT_DOUBLE_EQ(quantile({3, 1, 2}, 0.5), 2.0);
+  EXPECT_DOUBLE_EQ(quantile({1, 2, 3, 4, 5}, 0.05), 1.2);
+  EXPECT_DOUBLE_EQ(quantile({1, 2, 3, 4, 5}, 0.95), 4.8);
+  EXPECT_TRUE(std::isnan(quantile({}, 0.5)));
+  // Nominal: OP 4 and 2 of 4 (100, 50: 75). Draws 1-3 on scene 0 only:
+  // 75, 50, 100, shifts -25, -50, 0 from its nominal 100.
+  ExperimentSummaryInput e;
+  e.name = "table2_separated";
+  e.table = "II";
+  e.label = "Seperated(Red)";
+  e.arrangement = "separated";
+  e.paper = PaperRow{4, 4, 4, 60, 60};
+  e.band = "friction x U(0.70, 1.30)";
+  e.runs = {run_of(e.name, "gdi_share", 0, 4, "SSSS", RunEnd::kCleared),
+            run_of(e.name, "gdi_share", 1, 4, "SFFSS", RunEnd::kCleared)};
+  const std::vector<std::string> draws = {"SSFSS", "SFFSS", "SSSS"};
+  for (int k = 0; k < 3; ++k) {
+    RunRecord r = run_of(e.name, "gdi_share", 0, 4, draws[static_cast<std::size_t>(k)], RunEnd::kCleared);
+    r.cell_draw = k + 1;
+    e.band_runs.push_back(r);
+  }
+  // A band run in a simulation error counts nowhere.
+  RunRecord broken = run_of(e.name, "gdi_share", 1, 4, "S", RunEnd::kError);
+  broken.cell_draw = 1;
+  e.band_runs.push_back(broken);
+  const std::vector<BandStats> b = band_stats({e});
+  ASSERT_EQ(b.size(), 2u);  // the experiment, Table II pooled
+  EXPECT_EQ(b[0].experiment, e.name);
+  EXPECT_DOUBLE_EQ(b[0].nominal, 0.75);
+  EXPECT_EQ(b[0].draws, 3);
+  EXPECT_EQ(b[0].band_runs, 3);
+  // 0.75 + {-0.25, -0.5, 0}: median 0.5, 5 % 0.275, 95 % 0.725.
+  EXPECT_DOUBLE_EQ(b[0].median, 0.5);
+  EXPECT_NEAR(b[0].low, 0.275, 1e-12);
+  EXPECT_NEAR(b[0].high, 0.725, 1e-12);
+  EXPECT_DOUBLE_EQ(*b[0].paper, 0.6);
+  EXPECT_TRUE(b[1].experiment.empty());
+  EXPECT_DOUBLE_EQ(b[1].median, 0.5);
+  // In tables.md, beside the point value, with where the paper falls; the
+  // other tables count the nominal runs only.
+  const std::string md = tables_markdown(provenance(), {e});
+  const auto rows = table_rows(md, "## The cell's uncertainty");
+  ASSERT_EQ(rows.size(), 3u) << md;
+  EXPECT_EQ(rows[1], (std::vector<std::string>{"table2_separated", "gdi_share", "75.0 (n=2)", "50.0", "27.5 – 72.5",
+                                               "3 x 1", "60.00", "inside the band"}));
+  EXPECT_NE(md.find("declared distribution (friction x U(0.70, 1.30);"), std::string::npos);
+  EXPECT_FALSE(find_row(table_rows(md, "## Table II — no clutter"), "Seperated(Red)", "binpick gdi_share (n=2)").empty());
+  // Without band runs, no section.
+  e.band_runs.clear();
+  EXPECT_EQ(tables_markdown(provenance(), {e}).find("## The cell's uncertainty"), std::string::npos);
+}
+
+TEST(TablesMarkdown, WhereTheSampledPosesWentPoolsStandingAndLowObjects) {
+  ExperimentSummaryInput e;
+  e.name = "table2_separated";
+  e.table = "II";
+  e.label = "Seperated(Red)";
+  e.arrangement = "separated";
+  RunRecord run = run_of(e.name, "gdi_share", 0, 2, "SS", RunEnd::kCleared);
+  run.first_samples = {{"bottle", 0.21, 500, 40, 4, 0, 6, 20, 10, 0}, {"soap", 0.033, 900, 60, 54, 0, 0, 2, 4, 2}};
+  RunRecord other = run;
+  other.planner = "gdi_max";  // gdi_share's only
+  e.runs = {run, other};
+  const std::string md = tables_markdown(provenance(), {e});
+  const auto rows = table_rows(md, "## Where the sampled poses went");
+  ASSERT_EQ(rows.size(), 3u) << md;
+  EXPECT_EQ(rows[1], (std::vector<std::string>{"separated", "lower", "1", "60", "90.0", "0.0", "0.0", "3.3", "6.7",
+                                               "0 (0.0 %)", "0 (0.0 %)"}));
+  EXPECT_EQ(rows[2], (std::vector<std::string>{"separated", "standing (top >= 80 mm)", "1", "40", "10.0", "0.0",
+                                               "15.0", "50.0", "25.0", "0 (0.0 %)", "1 (100.0 %)"}));
+  const auto lines = lines_of(samples_csv(provenance(), {run}));
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[2], "experiment,planner,repeat,scene_seed,object,top_m,pixels,sampled,kept,centre_invalid,"
+                      "below_margin,end_invalid,ends_differ,grasps");
+  EXPECT_EQ(lines[3], "table2_separated,gdi_share,0,1000,bottle,0.2100,500,40,4,0,6,20,10,0");
+}
+
+TEST(Methods, CrossRowsExecuteOneMethodsGraspTheOthersWay) {
+  AttemptConfig a;
+  a.opening_margin_m = 0.02;
+  const Method og = *method_from_string("oracle_gdi_execution");
+  EXPECT_TRUE(og.oracle);
+  EXPECT_EQ(og.execution, Execution::kGdi);
+  EXPECT_TRUE(og.configure(a).open_fully);
+  EXPECT_FALSE(og.pads_at_centre_of_mass());
+  EXPECT_TRUE(method_from_string("oracle")->pads_at_centre_of_mass());
+  EXPECT_EQ(og.stream(), method_from_string("oracle")->stream());
+  const Method go = *method_from_string("gdi_share_oracle_execution");
+  EXPECT_FALSE(go.oracle);
+  EXPECT_FALSE(go.configure(a).open_fully);
+  EXPECT_DOUBLE_EQ(go.configure(a).opening_margin_m, 0.02);
+  EXPECT_TRUE(go.pads_at_centre_of_mass());
+  EXPECT_TRUE(go.simulation_only());
+  EXPECT_EQ(go.stream(), method_from_string("gdi_share")->stream());
+  // l_v: the planned line, no margin; GDI's depth; runs on a real cell.
+  const Method lv = *method_from_string("gdi_share_lv_opening");
+  EXPECT_FALSE(lv.configure(a).open_fully);
+  EXPECT_DOUBLE_EQ(lv.configure(a).opening_margin_m, 0.0);
+  EXPECT_FALSE(lv.pads_at_centre_of_mass());
+  EXPECT_FALSE(lv.simulation_only());
+  // Rank 1 only: one ranked grasp offered; the rest as gdi_share.
+  const Method rank1 = *method_from_string("gdi_share_rank1");
+  EXPECT_EQ(rank1.top_n, std::optional<int>(1));
+  EXPECT_FALSE(method_from_string("gdi_share")->top_n);
+  EXPECT_TRUE(rank1.configure(a).open_fully);
+  // The true segmentation on noisy depth.
+  const Method tn = *method_from_string("gdi_share_true_segmentation_noisy");
+  EXPECT_TRUE(tn.true_segmentation && !tn.noise_free);
+  EXPECT_TRUE(tn.simulation_only());
+  EXPECT_FALSE(method_from_string("gdi_share")->simulation_only());
 }
 
 }  // namespace

@@ -27,6 +27,8 @@
 //   plan: {...}                          # a planner configuration, as `binpick plan --config`
 //   drop_spread: 1.0                     # clutter: drop points within this fraction of the room, (0, 1]
 //   keep_first: false                    # always draw pool.names[0]
+//   band: {draws: 10, repeats: 5, planners: [gdi_share],   # the cell's uncertainty band (Band)
+//          friction: 0.3, mass: 0.2, noise: 0.3, camera_m: 0.003, camera_deg: 1.0}
 #pragma once
 
 #include <cstdint>
@@ -49,6 +51,20 @@
 
 namespace binpick::bench {
 
+/// The cell's uncertainty band (issue 39 item 6): `planners` run again on
+/// the first `repeats` scenes in each of `draws` cells drawn from `cell`'s
+/// declared distribution (sim::CellUncertainty; draw k is the same cell in
+/// every experiment). The nominal runs are the experiment's own.
+struct Band {
+  int draws = 0;                        ///< [0, 1000]; 0: no band
+  int repeats = 0;                      ///< scenes per draw, [0, the experiment's repeats]; 0: all of them
+  std::vector<trial::Method> planners;  ///< each one of the experiment's planners
+  sim::CellUncertainty cell;            ///< the distribution (its draw unused)
+  bool on() const { return draws > 0; }
+  /// The distribution in words, for the tables.
+  std::string text() const;
+};
+
 struct Experiment {
   std::string name;
   std::string title;
@@ -64,6 +80,7 @@ struct Experiment {
   trial::AttemptConfig attempt;
   trial::RunLimits limits;
   sim::SleepConfig sleep;  ///< objects at rest leave the physics until touched
+  Band band;               ///< the cell's uncertainty band (none by default)
   std::string source;  ///< the file it came from
   /// The grid point it is, when a sweep's grid made it: (key, value) pairs
   /// as given to --grid, already applied to the fields above.
@@ -71,6 +88,10 @@ struct Experiment {
   void validate() const;
   nlohmann::json to_json() const;
 };
+
+/// `e` with only `planners` (a command line's --planner): its band keeps
+/// those of its planners that remain, and is off when none does.
+Experiment with_planners(Experiment e, const std::vector<trial::Method>& planners);
 
 /// Reads an experiment file. Throws io::InputError naming the file and the
 /// key for malformed YAML, unknown keys, wrong types and bad values.
@@ -104,7 +125,7 @@ std::vector<std::string> experiment_names();
 /// The file of a built-in experiment, or `name_or_path` when it is a path.
 std::string experiment_path(const std::string& name_or_path);
 /// The quick form for CI: one repeat, at most `objects` objects, at most 12
-/// attempts.
+/// attempts, a band of at most 2 draws on one scene.
 Experiment quick(Experiment e, int objects = 3);
 
 /// One run to do: an experiment, a method, a repeat.
@@ -114,6 +135,7 @@ struct RunJob {
   int repeat = 0;
   std::uint64_t scene_seed = 0;  ///< the same for every planner of a repeat
   std::uint64_t run_seed = 0;
+  int cell_draw = 0;             ///< 0: the nominal cell; k: the band's draw k (Band)
 };
 std::vector<RunJob> make_jobs(const std::vector<Experiment>& experiments);
 /// The scene seed of repeat `repeat` of an experiment (every planner's).
@@ -127,7 +149,8 @@ struct RunnerOptions {
   int threads = 1;                 ///< simulations at once, one per thread; 0: every core
   trial::Progress* progress = nullptr;    ///< advanced once per attempt
   /// Called (from the job's thread) with the first attempt's frame and plan
-  /// of repeat 0 of each experiment and planner: the stage pictures.
+  /// of repeat 0 of each experiment and planner in the nominal cell (not the
+  /// band's): the stage pictures.
   std::function<void(const RunJob&, const trial::DepthFrame&, const PlanResult&)> on_first_plan;
   /// Called from the job's thread once the scene is made, before the first
   /// attempt (e.g. to attach a video recorder).

@@ -44,8 +44,11 @@ struct Sweep {
 /// Throws io::InputError naming `where`.
 Sweep sweep_from_json(const nlohmann::json& j, const std::string& where);
 
-std::string run_id(const std::string& experiment, const std::string& planner, int repeat);
+/// A run's name in a results folder: EXPERIMENT__PLANNER__r0003, and
+/// __d0007 after it for the band's draw 7.
+std::string run_id(const std::string& experiment, const std::string& planner, int repeat, int cell_draw = 0);
 std::string run_id(const RunJob& job);
+std::string run_id(const trial::RunRecord& run);
 
 /// `--shard I/N`: one N-th of the runs, the same whatever the machine.
 struct Shard {

@@ -48,6 +48,11 @@ struct OracleConfig {
   double floor_clearance_m = 0.008;    ///< the TCP at least this above the floor (the attempt's rule), [0, 0.1]
   double min_finger_depth_m = 0.015;   ///< the TCP at least this below the object's top (the attempt's rule), [0, 0.1]
   double wall_clearance_m = 0.005;     ///< in a bin, the fingers' footprints at least this inside the walls (the attempt's rule), [0, 0.1]
+  /// The pads at the height of the centre of mass (the oracle's rule); false:
+  /// the fingertips as deep as the gripper reaches below the object's top
+  /// (config.gripper.max_finger_depth_m, GDI's rule), shallower where that
+  /// meets a neighbour.
+  bool pads_at_centre_of_mass = true;
   /// When no object has a free grasp, offer the narrowest grasp of each
   /// object blocked by another object (highest first): a finger may push a
   /// neighbour aside, as on a real cell. Never one blocked by the bin.
@@ -90,6 +95,31 @@ class OraclePlanner final : public trial::GraspPlanner {
   const TrialCell& cell_;
   OracleConfig config_;
   std::vector<Shape> shapes_;
+};
+
+/// The TCP's height that puts the pads (tip_below_tcp_m above the TCP) at
+/// `centre_z` [m, world], kept between `deepest` and min_finger_depth_m below
+/// the object's `top` and floor_clearance_m above `floor_z`: the oracle's
+/// pad height.
+double tcp_z_for_pads_at(double centre_z, double top, double deepest, double floor_z, const OracleConfig& config);
+
+/// Another planner's grasps executed with the oracle's pad height: each
+/// grasp's finger depth is set so that the pads meet the true centre of mass
+/// of the object under its palm point (TrialCell::object_near), within the
+/// gripper's reach (config.gripper.max_finger_depth_m) below the palm point
+/// and never nearer the floor than the attempt allows. A grasp over no
+/// object keeps its own. The gap ledger's cross row (results/gap.md):
+/// GDI's grasp, the oracle's execution. Simulation only.
+class CentreOfMassPads final : public trial::GraspPlanner {
+ public:
+  /// `cell` must outlive the planner; `inner` nullptr: binpick::plan() on the frame.
+  CentreOfMassPads(const TrialCell& cell, const OracleConfig& config, trial::GraspPlanner* inner = nullptr);
+  PlanResult plan(const PlanConfig& config, const trial::DepthFrame& frame, std::uint64_t seed) override;
+
+ private:
+  const TrialCell& cell_;
+  OracleConfig config_;
+  trial::GraspPlanner* inner_;
 };
 
 }  // namespace binpick::sim

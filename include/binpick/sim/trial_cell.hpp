@@ -43,6 +43,42 @@ struct TrialCellConfig {
   void validate() const;
 };
 
+/// How a cell differs from the nominal one in what a real cell's nobody
+/// measured (issue 39 item 6): the objects' friction and mass, the camera's
+/// calibration, the depth noise. The identity leaves the cell as it is.
+struct CellVariation {
+  double friction_scale = 1.0;  ///< the objects' sliding friction times this, [0.1, 3]
+  double mass_scale = 1.0;      ///< the objects' mass and inertia times this, [0.1, 3]
+  double noise_scale = 1.0;     ///< the depth noise's axial sigma times this (KinectNoiseConfig), [0, 5]
+  /// The camera pose the planner is given against the true one (a
+  /// calibration error): X_believed = camera_error * X_true, world frame.
+  Eigen::Isometry3d camera_error = Eigen::Isometry3d::Identity();
+  /// "friction x1.12, mass x0.93, noise x1.05, camera 2.1 mm 0.6 deg".
+  std::string text() const;
+  /// Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+/// The declared distribution of CellVariation the band is drawn from: each
+/// scale uniform in [1 - x, 1 + x], the camera's translation error uniform
+/// in +-camera_m on each axis, its rotation about a uniformly random axis
+/// by an angle uniform in [0, camera_deg].
+struct CellUncertainty {
+  /// 0: the nominal cell; k >= 1: the k-th draw, from a stream of its own
+  /// (the same draw k for every experiment: one cell for a whole table).
+  int draw = 0;
+  double friction = 0.3;     ///< [0, 0.9]; issue 39: +-30 %
+  double mass = 0.2;         ///< [0, 0.9]
+  double noise = 0.3;        ///< [0, 0.9]
+  double camera_m = 0.003;   ///< [m], [0, 0.05]: a hand-eye calibration's few millimetres
+  double camera_deg = 1.0;   ///< [deg], [0, 10]: and its degree
+  /// The variation of draw `draw` (the identity for draw 0).
+  CellVariation variation() const;
+  /// Throws std::invalid_argument naming the field (as an experiment's
+  /// `band` block names it: band.friction, ...).
+  void validate() const;
+};
+
 /// Thrown when a scene cannot be set up (objects that do not stay in the
 /// task-space, start inside each other, or a contact buffer too small).
 class SceneError : public std::runtime_error {
@@ -124,6 +160,13 @@ class TrialCell final : public trial::DepthSource,
   /// simulation's own planners.
   cv::Mat1i object_segmentation();
 
+  /// This cell from now on as `variation` says (scaled from the model as
+  /// built; a second call replaces the first): the objects' friction and
+  /// mass in the model, the depth noise and the camera pose that capture()
+  /// hands the planner. The scene's state is untouched.
+  void vary(const CellVariation& variation);
+  const CellVariation& variation() const { return variation_; }
+
   const TrialCellConfig& config() const { return config_; }
   /// The Kinect's model and the task-space's region in its image (what
   /// capture() returns with each frame), without rendering.
@@ -201,6 +244,8 @@ class TrialCell final : public trial::DepthSource,
 
   SceneSpec spec_;
   TrialCellConfig config_;
+  CellVariation variation_;
+  std::vector<double> built_friction_, built_mass_, built_inertia_;  // the objects' as built, for vary()
   ModelPtr model_;
   DataPtr data_;
   DataPtr view_;  ///< data_'s pose for pictures and depth frames (see view())

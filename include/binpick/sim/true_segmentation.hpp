@@ -11,9 +11,11 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "binpick/sim/trial_cell.hpp"
 #include "binpick/trial/interfaces.hpp"
+#include "binpick/trial/record.hpp"
 
 namespace binpick::sim {
 
@@ -28,5 +30,14 @@ class TrueSegmentationPlanner final : public trial::GraspPlanner {
  private:
   TrialCell& cell_;
 };
+
+/// Where the sampled poses of `result` (a plan of the five stages on
+/// `frame`, captured from `cell` as it is now) went, per object the Kinect
+/// sees in the task-space's region: the poses whose centre pixel shows it,
+/// stage 2's verdict on each, and the ranked grasps whose palm point is on
+/// it (issue 39 item 5). Objects in spec order; empty for a plan without
+/// stage 1's samples.
+std::vector<trial::ObjectSamples> sample_census(TrialCell& cell, const trial::DepthFrame& frame,
+                                                const PlanResult& result);
 
 }  // namespace binpick::sim

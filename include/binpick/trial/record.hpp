@@ -110,18 +110,38 @@ struct SceneLayout {
   double min_wall_m = std::numeric_limits<double>::quiet_NaN();    ///< least distance of a footprint from the task-space's edges
 };
 
+/// Where the sampled poses of a run's first plan went, for one object the
+/// camera saw (issue 39 item 5), where the cell knows which pixel is which
+/// object (the simulation). A pose is on the object its centre pixel shows.
+struct ObjectSamples {
+  std::string object;
+  double top_m = std::numeric_limits<double>::quiet_NaN();  ///< its top above the floor at its centre of mass [m]
+  int pixels = 0;          ///< its pixels in the task-space's region of the image
+  int sampled = 0;         ///< stage 1's poses on it
+  int kept = 0;            ///< of those, kept by both levels of stage 2
+  int centre_invalid = 0;  ///< level 1: no depth at the centre
+  int below_margin = 0;    ///< level 1: the centre not the margin above the background
+  int end_invalid = 0;     ///< level 2: an end point off the image or without depth (a shadow, a dropout)
+  int ends_differ = 0;     ///< level 2: the end points' depths differ by more than the threshold
+  int grasps = 0;          ///< ranked grasps whose palm point is on it
+};
+
 /// One clear-the-bin run.
 struct RunRecord {
   std::string experiment;
   std::string planner;
   int repeat = 0;                ///< 0-based
   std::uint64_t scene_seed = 0;
+  int cell_draw = 0;             ///< 0: the nominal cell; k >= 1: the uncertainty band's draw k
   int objects = 0;               ///< spawned in the task-space
   RunLimits limits;
   RunEnd end = RunEnd::kCleared;
   std::string error;             ///< when end == kError
   std::vector<std::string> object_names;
   SceneLayout layout;            ///< the scene as the run found it
+  /// The first plan's sampled poses per object seen (the five stages' methods
+  /// in the simulation; empty otherwise).
+  std::vector<ObjectSamples> first_samples;
   std::vector<AttemptRecord> attempts;
   double wall_s = 0.0;
 };

@@ -29,7 +29,12 @@ struct ExperimentSummaryInput {
   std::string label;        ///< the paper's environment column, e.g. "Clutter(Red)"
   std::string arrangement;  ///< "clutter" or "separated"
   std::optional<PaperRow> paper;
-  std::vector<RunRecord> runs;  ///< every planner and repeat of the experiment
+  std::vector<RunRecord> runs;  ///< every planner and repeat of the experiment, in the nominal cell
+  /// The runs of its uncertainty band (RunRecord::cell_draw >= 1): the
+  /// tables' band columns; every other table reads `runs` only.
+  std::vector<RunRecord> band_runs;
+  /// The band's declared distribution in words ("" without one).
+  std::string band;
 };
 
 /// Header lines that every results file carries (as comments in CSV and
@@ -65,6 +70,9 @@ std::string attempts_csv(const ReportProvenance& provenance, const std::vector<R
 std::string attempts_jsonl(const ReportProvenance& provenance, const std::vector<RunRecord>& runs);
 /// runs.csv: one line per run with its metrics and end.
 std::string runs_csv(const ReportProvenance& provenance, const std::vector<RunRecord>& runs);
+/// samples.csv: one line per run and object seen in its first frame: where
+/// the first plan's sampled poses on it went (RunRecord::first_samples).
+std::string samples_csv(const ReportProvenance& provenance, const std::vector<RunRecord>& runs);
 /// tables.md: Table I (clutter), Table II (separated), Table III (planners in
 /// clutter and separated), each binpick's mean and 95% CI over repeats beside
 /// the paper's row, plus the failure reasons per planner.

@@ -70,4 +70,30 @@ struct OutcomeStats {
 /// clutter before separated).
 std::vector<OutcomeStats> outcome_stats(const std::vector<ExperimentSummaryInput>& experiments);
 
+/// A method's alpha under the cell's uncertainty (issue 39 item 6), on an
+/// experiment or a whole table: in the nominal cell (every nominal run), and
+/// in each drawn cell as the nominal value plus the draw's paired shift (the
+/// mean over the scenes both have of the drawn run's alpha less the nominal
+/// run's), so that the band shows the cell's variation rather than which
+/// scenes the draws ran on. Over the draws: the median and the 5th and 95th
+/// percentiles (linear interpolation between order statistics).
+struct BandStats {
+  std::string table;       ///< "I" or "II"
+  std::string experiment;  ///< "" for the table's pooled runs
+  std::string label;
+  std::string planner;
+  double nominal = 0.0;    ///< fraction
+  int nominal_runs = 0;
+  int draws = 0;
+  int band_runs = 0;       ///< paired runs over every draw
+  double median = 0.0, low = 0.0, high = 0.0;  ///< fractions
+  std::optional<double> paper;  ///< the paper's alpha (the table's: the mean of its rows), fraction
+};
+/// Every (experiment, planner) of Tables I and II with band runs, each
+/// table's pooled rows after its experiments.
+std::vector<BandStats> band_stats(const std::vector<ExperimentSummaryInput>& experiments);
+/// The p-quantile (p in [0, 1]) of `values` by linear interpolation between
+/// order statistics (R's type 7); NaN for none.
+double quantile(std::vector<double> values, double p);
+
 }  // namespace binpick::trial
