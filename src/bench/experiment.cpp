@@ -102,13 +102,17 @@ void Experiment::validate() const {
   sleep.validate();
   if (band.draws < 0 || band.draws > 1000)
     throw std::invalid_argument("band.draws must be in [0, 1000], got " + std::to_string(band.draws));
-  if (band.repeats < 0 || band.repeats > repeats)
-    throw std::invalid_argument("band.repeats must be in [0, repeats = " + std::to_string(repeats) + "], got " +
-                                std::to_string(band.repeats));
+  if (band.repeats < 0 || band.repeats > 1000)
+    throw std::invalid_argument("band.repeats must be in [0, 1000], got " + std::to_string(band.repeats));
   if (band.on() && band.planners.empty()) throw std::invalid_argument("band.planners must name at least one planner");
-  for (const trial::Method& m : band.on() ? band.planners : std::vector<trial::Method>{})
+  for (std::size_t i = 0; band.on() && i < band.planners.size(); ++i) {
+    const trial::Method& m = band.planners[i];
     if (std::find(planners.begin(), planners.end(), m) == planners.end())
       throw std::invalid_argument("band.planners: " + m.name + " is not one of the experiment's planners");
+    if (std::find(band.planners.begin(), band.planners.begin() + static_cast<long>(i), m) !=
+        band.planners.begin() + static_cast<long>(i))
+      throw std::invalid_argument("band.planners: " + m.name + " twice");
+  }
   band.cell.validate();
 }
 
@@ -522,33 +526,26 @@ std::vector<RunJob> make_jobs(const std::vector<Experiment>& experiments) {
   for (const Experiment& experiment : experiments) {
     const auto shared = std::make_shared<const Experiment>(experiment);
     const Experiment& e = *shared;
+    // The band on the first scenes (never more than the experiment runs:
+    // --repeats may lower them), right after each scene's own runs, so that
+    // a scene is made once and freed when its last run ends.
+    const int band_repeats = std::min(e.band.repeats > 0 ? e.band.repeats : e.repeats, e.repeats);
     for (int r = 0; r < e.repeats; ++r) {
       const std::uint64_t seed = scene_seed(e, r);
-      for (std::size_t p = 0; p < e.planners.size(); ++p) {
+      const auto add = [&](const Method& m, int draw) {
         RunJob job;
         job.experiment = shared;
-        job.planner = e.planners[p];
+        job.planner = m;
         job.repeat = r;
         job.scene_seed = seed;
-        job.run_seed = run_config(e, job.planner, seed).seed;
+        job.run_seed = run_config(e, m, seed).seed;
+        job.cell_draw = draw;
         jobs.push_back(job);
-      }
+      };
+      for (const Method& m : e.planners) add(m, 0);
+      for (int draw = 1; r < band_repeats && draw <= e.band.draws; ++draw)
+        for (const Method& m : e.band.planners) add(m, draw);
     }
-    // The band: the same scenes and seeds in the drawn cells.
-    // (its first scenes, never more than the experiment runs: --repeats may lower them)
-    const int band_repeats = std::min(e.band.repeats > 0 ? e.band.repeats : e.repeats, e.repeats);
-    for (int draw = 1; draw <= e.band.draws; ++draw)
-      for (int r = 0; r < band_repeats; ++r)
-        for (const Method& m : e.band.planners) {
-          RunJob job;
-          job.experiment = shared;
-          job.planner = m;
-          job.repeat = r;
-          job.scene_seed = scene_seed(e, r);
-          job.run_seed = run_config(e, m, job.scene_seed).seed;
-          job.cell_draw = draw;
-          jobs.push_back(job);
-        }
   }
   return jobs;
 }

@@ -234,15 +234,46 @@ CentreOfMassPads::CentreOfMassPads(const TrialCell& cell, const OracleConfig& co
 PlanResult CentreOfMassPads::plan(const PlanConfig& config, const trial::DepthFrame& frame, std::uint64_t seed) {
   PlanResult result = inner_ ? inner_->plan(config, frame, seed)
                              : binpick::plan(config, PlanInput{frame.depth, frame.camera, frame.roi}, seed);
+  const mjModel* m = cell_.model();
+  const mjData* d = cell_.data();
   const std::vector<trial::ObjectView> objects = cell_.objects();
   const double deepest = std::max(config_.min_finger_depth_m, config.gripper.max_finger_depth_m);
   for (Grasp& g : result.grasps) {
     const std::string name = cell_.object_near(g.centre_world_m);
-    for (const trial::ObjectView& v : objects) {
-      if (v.name != name || !std::isfinite(v.position_m.z())) continue;
-      const double top = g.centre_world_m.z();
-      g.finger_depth_m = top - tcp_z_for_pads_at(v.position_m.z(), top, deepest, cell_.workspace().floor_z_m, config_);
+    const auto it = std::find_if(objects.begin(), objects.end(), [&](const trial::ObjectView& v) { return v.name == name; });
+    if (it == objects.end() || !std::isfinite(it->position_m.z())) continue;
+    const int object = static_cast<int>(it - objects.begin());
+    // The pads at the centre of mass's height, but no deeper than the
+    // fingers are free as the planner measured them (GDI's own depth, at
+    // least the attempt's minimum): the oracle too goes shallower where
+    // its fingers would meet something.
+    const double top = g.centre_world_m.z();
+    const double at_centre = top - tcp_z_for_pads_at(it->position_m.z(), top, deepest, cell_.workspace().floor_z_m, config_);
+    g.finger_depth_m = std::min(at_centre, std::max(g.finger_depth_m, config_.min_finger_depth_m));
+    // The opening: the object's extent along the closing line through the
+    // palm point, above the fingertips, both ways from the palm point (the
+    // fingers open about it); the attempt adds its margin.
+    const Vec2 u = g.closing_world.head<2>().normalized();
+    const Vec2 v(-u.y(), u.x());
+    const Vec2 c = g.centre_world_m.head<2>();
+    const double tip_z = top - g.finger_depth_m - config_.tip_below_tcp_m;
+    double reach = 0.0;  // the farthest the object reaches from the palm point along u
+    bool seen = false;
+    for (int geom = 0; geom < m->ngeom; ++geom) {
+      if (cell_.geom_object(geom) != object) continue;
+      const std::vector<Eigen::Vector3d> local = geom_points(m, geom);
+      const Eigen::Map<const Eigen::Vector3d> pos(d->geom_xpos + 3 * geom);
+      const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->geom_xmat + 9 * geom);
+      std::vector<Eigen::Vector3d> world;
+      for (const auto& p : local) world.push_back(pos + R * p);
+      for (double z = std::max(tip_z, cell_.workspace().floor_z_m); z <= top + 1e-9; z += 0.005) {
+        if (const auto w = slice(section_at(world, z), u, v.dot(c))) {
+          reach = std::max({reach, (*w)(1) - u.dot(c), u.dot(c) - (*w)(0)});
+          seen = true;
+        }
+      }
     }
+    if (seen) g.opening_m = 2.0 * reach;
   }
   return result;
 }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <initializer_list>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -130,11 +131,8 @@ class OsmesaRenderer final : public Renderer {
 
     if (request.depth || request.rgb) {
       const bool plain = !request.rgb;  // depth alone: no lighting effects
-      for (int flag : {mjRND_SHADOW, mjRND_REFLECTION, mjRND_SKYBOX, mjRND_FOG, mjRND_HAZE}) {
-        scene_.flags[flag] = plain ? 0 : (flag == mjRND_SHADOW || flag == mjRND_SKYBOX);
-      }
-      scene_.flags[mjRND_SEGMENT] = 0;
-      scene_.flags[mjRND_IDCOLOR] = 0;
+      if (plain) set_flags({mjRND_CULL_FACE});
+      else set_flags({mjRND_CULL_FACE, mjRND_SHADOW, mjRND_SKYBOX});
       mjv_updateScene(model, d, &option_, nullptr, &camera, mjCAT_ALL, &scene_);
       if (plain) {
         // Depth needs no shading: no lights, no textures (software
@@ -161,9 +159,7 @@ class OsmesaRenderer final : public Renderer {
 
     if (request.segmentation) {
       // Each geom drawn in colour segid + 1; segid indexes scene_.geoms.
-      for (int flag = 0; flag < mjNRNDFLAG; ++flag) scene_.flags[flag] = 0;
-      scene_.flags[mjRND_SEGMENT] = 1;
-      scene_.flags[mjRND_IDCOLOR] = 1;
+      set_flags({mjRND_CULL_FACE, mjRND_SEGMENT, mjRND_IDCOLOR});
       mjv_updateScene(model, d, &option_, nullptr, &camera, mjCAT_ALL, &scene_);
       mjr_render(viewport, &scene_, &gl_);
       std::vector<std::uint8_t>& ids = rgb_buffer_;
@@ -186,6 +182,16 @@ class OsmesaRenderer final : public Renderer {
 
  private:
   std::size_t pixels() const { return static_cast<std::size_t>(width_) * height_; }
+
+  // Every rendering flag, each render: these on, the rest off. A flag left
+  // as the last render set it leaked from one image into the next (a
+  // segmentation without back-face culling left the next depth frame
+  // without it). The same faces are culled in depth, colour and
+  // segmentation, so the three see the same surfaces.
+  void set_flags(std::initializer_list<int> on) {
+    for (int flag = 0; flag < mjNRNDFLAG; ++flag) scene_.flags[flag] = 0;
+    for (const int flag : on) scene_.flags[flag] = 1;
+  }
 
   void make_current() {
     if (!gl_api_.make_current(context_, colour_buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {

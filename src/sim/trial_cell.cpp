@@ -362,7 +362,8 @@ void TrialCell::vary(const CellVariation& variation) {
     built_inertia_.assign(m->body_inertia, m->body_inertia + 3 * m->nbody);
   }
   // Every geom's sliding friction: a contact's is the larger of its two
-  // geoms' (MuJoCo's default mixing), so every contact's scales alike.
+  // geoms' (MuJoCo's default mixing) or the higher-priority geom's (the
+  // pads'), so every contact's scales alike.
   for (int g = 0; g < m->ngeom; ++g) m->geom_friction[3 * g] = variation.friction_scale * built_friction_[3 * g];
   for (const int b : object_bodies_) {
     m->body_mass[b] = variation.mass_scale * built_mass_[b];
@@ -385,7 +386,7 @@ trial::DepthFrame TrialCell::capture() {
   out.depth = synth::apply_depth_noise(noise, frame.depth, camera_model_.intrinsics,
                                        detail::derive_seed(config_.noise_seed, frames_++));
   out.camera = camera_model_;
-  out.camera.X_world_camera = variation_.camera_error * camera_model_.X_world_camera;
+  out.camera.X_world_camera = camera_model_.X_world_camera * variation_.camera_error;
   out.roi = roi_;
   return out;
 }

@@ -126,8 +126,8 @@ std::vector<Method> all_methods() {
   share_oracle_exec.name = "gdi_share_oracle_execution";
   share_oracle_exec.execution = Execution::kOracle;
   share_oracle_exec.description =
-      "gdi_share's grasp executed as the oracle's: opened to l_v + the margin, the pads at the true centre of mass's "
-      "height";
+      "gdi_share's grasp executed as the oracle's: opened to the object's true extent about the palm point + the "
+      "margin, the pads at the true centre of mass's height (no deeper than GDI found the fingers free)";
   out.push_back(share_oracle_exec);
   Method oracle;
   oracle.name = "oracle";

@@ -173,7 +173,11 @@ RunRecord run_record_from_json(const json& j) {
   run.planner = get_string(j, "planner");
   run.repeat = static_cast<int>(get_int(j, "repeat"));
   run.scene_seed = get_u64(j, "scene_seed");
-  if (j.contains("cell_draw")) run.cell_draw = static_cast<int>(get_int(j, "cell_draw"));  // records before the band: 0
+  if (j.contains("cell_draw")) {  // records from before the band: 0
+    const long long draw = get_int(j, "cell_draw");
+    if (draw < 0 || draw > 1000000) bad("cell_draw", "expected a draw in [0, 1000000], got " + std::to_string(draw));
+    run.cell_draw = static_cast<int>(draw);
+  }
   run.objects = static_cast<int>(get_int(j, "objects"));
   const json& l = field(j, "limits");
   // Records from before the protocols were named ran the failure cap.

@@ -844,9 +844,10 @@ std::string both_orders_ledger(const std::map<std::string, PairedRuns>& by, doub
        " pp). The grasp choice is split further under GDI's execution only: stages 1-4 and the noise were not run "
        "with the oracle's execution, and the interaction is not assigned to any one of them.";
   if (std::isfinite(paper_alpha))
-    s += " The paper's real cell is " + fixed(paper_alpha - oracle.mean, 1) +
-         " pp from this cell's oracle on these runs: a difference of means between two cells, not a measured step; "
-         "what makes it up (the cell, its objects, the protocol as read) is not measured here.";
+    s += " The paper's alpha (the mean of its rows, " + fixed(paper_alpha, 1) + " %) is " +
+         fixed(std::abs(paper_alpha - oracle.mean), 1) + " pp " + (paper_alpha >= oracle.mean ? "above" : "below") +
+         " this cell's oracle on these runs: a difference of means between two cells, not a measured step; what "
+         "makes it up (the cell, its objects, the protocol as read) is not measured here.";
   s += "\n";
   return s;
 }
@@ -1160,7 +1161,7 @@ std::string samples_table(const std::vector<ExperimentSummaryInput>& experiments
        "end point off the image or without depth (a Kinect shadow or dropout), or the ends' depths more than the "
        "threshold apart. Standing: the object's top at its centre of mass at least 80 mm above the floor. "
        "Per run and object: `samples.csv`.\n\n";
-  MdTable t({"Arrangement", "Objects", "object-frames", "poses on them", "kept (%)", "L1 no depth (%)",
+  MdTable t({"Arrangement", "Height", "object-frames", "poses on them", "kept (%)", "L1 no depth (%)",
              "L1 below margin (%)", "L2 end without depth (%)", "L2 ends differ (%)", "no pose kept", "no ranked grasp"},
             {false, false, true, true, true, true, true, true, true, true, true});
   const auto pct = [](int n, int of) { return of ? fixed(100.0 * n / of, 1) : kDash; };
@@ -1191,7 +1192,7 @@ std::string band_table(const std::vector<ExperimentSummaryInput>& experiments) {
        "the draws, beside their median and the point value of the nominal cell. The band holds the runs' own "
        "chance too (a drawn run differs from its nominal run in its noise and its physics), so it is wider than "
        "the cell's variation alone.\n\n";
-  MdTable t({"Experiment", "Method", "alpha, nominal (%)", "median (%)", "5-95 % band (%)", "draws x scenes",
+  MdTable t({"Experiment", "Method", "alpha, nominal (%)", "median (%)", "5-95 % band (%)", "drawn cells",
              "paper (%)", "the paper's figure"},
             {false, false, true, true, true, true, true, false});
   for (const BandStats& b : bands) {
@@ -1201,7 +1202,7 @@ std::string band_table(const std::vector<ExperimentSummaryInput>& experiments) {
     const std::string name = b.experiment.empty() ? "**" + b.label + "**" : b.experiment;
     t.add({name, b.planner, fixed(100 * b.nominal, 1) + " (n=" + std::to_string(b.nominal_runs) + ")",
            fixed(100 * b.median, 1), fixed(100 * b.low, 1) + " – " + fixed(100 * b.high, 1),
-           std::to_string(b.draws) + " x " + (b.draws ? std::to_string(b.band_runs / b.draws) : std::string("0")),
+           std::to_string(b.draws) + " draws, " + std::to_string(b.band_runs) + " runs",
            b.paper ? fixed(100 * *b.paper, 2) : kDash, where});
   }
   s += t.str();
@@ -1278,7 +1279,7 @@ double quantile(std::vector<double> values, double p) {
 
 std::vector<BandStats> band_stats(const std::vector<ExperimentSummaryInput>& experiments) {
   std::vector<BandStats> out;
-  for (const std::string table : {"I", "II"}) {
+  for (const std::string table : {"I", "II", "III", "extra"}) {
     // (planner) -> pooled over the table: nominal alphas, and per draw the paired shifts.
     struct Pool {
       std::vector<double> nominal;
@@ -1337,7 +1338,7 @@ std::vector<BandStats> band_stats(const std::vector<ExperimentSummaryInput>& exp
       const Pool& pool = pooled[planner];
       BandStats b;
       b.table = table;
-      b.label = "Table " + table + " (pooled)";
+      b.label = (table == "extra" ? std::string("the other experiments") : "Table " + table) + " (pooled)";
       b.planner = planner;
       b.nominal = mean_ci95(pool.nominal).mean;
       b.nominal_runs = static_cast<int>(pool.nominal.size());

@@ -166,12 +166,19 @@ TEST(SweepPlan, TheBandRunsItsPlannersOnTheSameScenesInEachDrawnCell) {
   std::set<std::string> ids;
   for (const bench::RunJob& j : jobs) ids.insert(bench::run_id(j));
   EXPECT_EQ(ids.size(), jobs.size());
-  const bench::RunJob& band = jobs.back();
+  // Each scene's runs together: its planners', then its draws'.
+  const bench::RunJob& band = jobs[7];
   EXPECT_EQ(band.cell_draw, 2);
   EXPECT_EQ(band.repeat, 1);
   EXPECT_EQ(band.planner.name, "gdi_share");
-  EXPECT_EQ(band.scene_seed, jobs[2].scene_seed);  // repeat 1's scene
-  EXPECT_EQ(band.run_seed, jobs[2].run_seed);      // and its stream
+  EXPECT_EQ(jobs[4].cell_draw, 0);
+  EXPECT_EQ(band.scene_seed, jobs[4].scene_seed);  // repeat 1's scene
+  EXPECT_EQ(band.run_seed, jobs[4].run_seed);      // and its stream
+  EXPECT_EQ(jobs.back().cell_draw, 0);             // repeat 2: no band
+  // --repeats below the band's scenes: the band on the scenes there are.
+  bench::Experiment fewer = e;
+  fewer.repeats = 1;
+  EXPECT_EQ(bench::make_jobs({fewer}).size(), 2u + 2u);
   EXPECT_EQ(bench::run_id(band), "table2_2_separated_wood_8__gdi_share__r0001__d0002");
   // Read back from its JSON; the record keeps its draw.
   const bench::Experiment back = bench::experiment_from_json(e.to_json(), "test");
@@ -219,8 +226,11 @@ TEST(SweepPlan, TheBandRunsItsPlannersOnTheSameScenesInEachDrawnCell) {
     }
   };
   bench::Experiment bad = e;
-  bad.band.repeats = 4;
+  bad.band.repeats = 1001;
   rejects(bad, "band.repeats");
+  bad = e;
+  bad.band.planners.push_back(bad.band.planners.front());
+  rejects(bad, "band.planners: gdi_share twice");
   bad = e;
   bad.band.planners = {*trial::method_from_string("gdi_max")};
   rejects(bad, "band.planners");

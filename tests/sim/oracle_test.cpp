@@ -403,6 +403,21 @@ TEST(CentreOfMassPads, PutsThePadsAtTheCentreOfMassOfTheObjectUnderThePalm) {
   EXPECT_NEAR(r.grasps[0].finger_depth_m, 0.033 - tcp_z, 1e-9);
   EXPECT_NEAR(r.grasps[0].finger_depth_m, oc.min_finger_depth_m, 1e-9);  // a 33 mm soap: its centre is above 15 mm down
   EXPECT_DOUBLE_EQ(r.grasps[1].finger_depth_m, 0.03);
+  // No deeper than the planner found the fingers free.
+  fixed.result.grasps = {on};
+  fixed.result.grasps[0].finger_depth_m = 0.0;  // GDI's "no depth known": the attempt's minimum
+  EXPECT_NEAR(pads.plan(paper_plan(), cell->capture(), 0).grasps[0].finger_depth_m, oc.min_finger_depth_m, 1e-12);
+  // The opening the object needs about the palm point: across the soap's
+  // 60 mm where the oracle closes on it, centred; 20 mm off centre, 40 mm more.
+  const PlanResult o = sim::OraclePlanner(*cell).plan(paper_plan(), cell->capture(), 0);
+  ASSERT_TRUE(o.ok()) << o.reason;
+  Grasp across = o.grasps[0];
+  across.opening_m = 0.0;
+  fixed.result.grasps = {across};
+  EXPECT_NEAR(pads.plan(paper_plan(), cell->capture(), 0).grasps[0].opening_m, 0.060, 0.004);
+  across.centre_world_m += 0.02 * across.closing_world;
+  fixed.result.grasps = {across};
+  EXPECT_NEAR(pads.plan(paper_plan(), cell->capture(), 0).grasps[0].opening_m, 0.100, 0.004);
   EXPECT_NEAR(sim::tcp_z_for_pads_at(0.10, 0.20, 0.04, 0.0, oc), 0.16, 1e-12);  // reach: 40 mm under the top
   EXPECT_NEAR(sim::tcp_z_for_pads_at(0.19, 0.20, 0.04, 0.0, oc), 0.185, 1e-12);  // at least 15 mm under it
   EXPECT_NEAR(sim::tcp_z_for_pads_at(0.15, 0.17, 0.04, 0.0, oc), 0.155, 1e-12);  // the centre + 6 mm
@@ -451,8 +466,10 @@ TEST(CellVariation, DrawsWithinTheDeclaredRangesAndVariesTheCell) {
   EXPECT_DOUBLE_EQ(cell->model()->geom_friction[0], 1.2 * friction);
   EXPECT_EQ(std::vector<double>(cell->data()->qpos, cell->data()->qpos + cell->model()->nq), qpos);
   const trial::DepthFrame f = cell->capture();
-  EXPECT_NEAR((f.camera.X_world_camera.translation() - cell->kinect_model().X_world_camera.translation()).x(), 0.002,
+  // The error in the camera's frame: its optical centre 2 mm off, along its own x.
+  EXPECT_NEAR((f.camera.X_world_camera.translation() - cell->kinect_model().X_world_camera.translation()).norm(), 0.002,
               1e-12);
+  EXPECT_NEAR((cell->kinect_model().X_world_camera.inverse() * f.camera.X_world_camera).translation().x(), 0.002, 1e-12);
   cell->vary({});
   EXPECT_DOUBLE_EQ(cell->model()->body_mass[body], mass);
   sim::CellVariation bad;

@@ -1,6 +1,7 @@
 // Clear-the-bin runs in the simulated cell, end to end: scene generation, the
 // attempt on MuJoCo, the runner on threads.
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
 
 #include <algorithm>
 
@@ -446,6 +447,27 @@ TEST(SceneGeneration, PicturesAndDepthFramesDoNotChangeTheRun) {
   const mjModel* m = a->model();
   for (int i = 0; i < m->nq; ++i) EXPECT_EQ(a->data()->qpos[i], b->data()->qpos[i]) << i;
   for (int i = 0; i < m->nv; ++i) EXPECT_EQ(a->data()->qacc_warmstart[i], b->data()->qacc_warmstart[i]) << i;
+}
+
+// A frame is the scene's, not the last image's: a segmentation (the true-
+// segmentation planner's, the pose census') used to leave back-face culling
+// off for the next depth frame, which then saw 14 of 307,200 pixels of a
+// table1_1 pile differently (up to 0.11 m); with the noise, a different plan.
+TEST(SceneGeneration, ASegmentationOrAPictureDoesNotChangeTheNextDepthFrame) {
+  const bench::Experiment e = bench::read_experiment(bench::experiment_path("table1_1_clutter_red_11"));
+  sim::TrialCellConfig config;
+  config.sleep.enabled = false;
+  auto scene = sim::generate_scene(e.scene, catalog(), bench::scene_seed(e, 1), config);
+  auto a = sim::copy_scene(*scene, config);
+  auto b = sim::copy_scene(*scene, config);
+  const trial::DepthFrame first = a->capture();
+  b->capture();
+  (void)b->object_segmentation();
+  b->render_rgb("kinect");
+  (void)b->object_segmentation();
+  const trial::DepthFrame fa = a->capture(), fb = b->capture();
+  EXPECT_EQ(cv::norm(fa.depth, fb.depth, cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(first.depth, fa.depth, cv::NORM_INF), 0.0);  // the next frame's own noise
 }
 
 TEST(TrialRun, ThreeSeparatedObjectsAreCleared) {

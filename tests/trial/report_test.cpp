@@ -756,7 +756,9 @@ TEST(GapMarkdown, BothOrderLedgerAddsUpAndAveragesEachStepOverItsOrders) {
   EXPECT_NEAR(value("total, the oracle -> `gdi_share` (= execution + grasp choice)"), -62.5, 1e-9);
   EXPECT_NEAR(value("the two orders differ by (the interaction)"), -12.5, 1e-9);
   EXPECT_NE(section.find("from the oracle's 100.0 % to `gdi_share`'s 37.5 % (-62.5 pp)"), std::string::npos) << section;
-  EXPECT_NE(section.find("The paper's real cell is -10.0 pp from this cell's oracle"), std::string::npos) << section;
+  EXPECT_NE(section.find("The paper's alpha (the mean of its rows, 90.0 %) is 10.0 pp below this cell's oracle"),
+            std::string::npos)
+      << section;
   // A run that one of the four rows lacks is left out of every step.
   e.runs.erase(std::remove_if(e.runs.begin(), e.runs.end(),
                               [](const RunRecord& r) { return r.planner == "gdi_share" && r.repeat == 1; }),
@@ -811,7 +813,7 @@ TEST(BandStats, NominalPlusEachDrawsPairedShiftWithPercentiles) {
   const auto rows = table_rows(md, "## The cell's uncertainty");
   ASSERT_EQ(rows.size(), 3u) << md;
   EXPECT_EQ(rows[1], (std::vector<std::string>{"table2_separated", "gdi_share", "75.0 (n=2)", "50.0", "27.5 – 72.5",
-                                               "3 x 1", "60.00", "inside the band"}));
+                                               "3 draws, 3 runs", "60.00", "inside the band"}));
   EXPECT_NE(md.find("declared distribution (friction x U(0.70, 1.30);"), std::string::npos);
   EXPECT_FALSE(find_row(table_rows(md, "## Table II — no clutter"), "Seperated(Red)", "binpick gdi_share (n=2)").empty());
   // Without band runs, no section.

@@ -57,7 +57,7 @@ namespace binpick::bench {
 /// every experiment). The nominal runs are the experiment's own.
 struct Band {
   int draws = 0;                        ///< [0, 1000]; 0: no band
-  int repeats = 0;                      ///< scenes per draw, [0, the experiment's repeats]; 0: all of them
+  int repeats = 0;                      ///< scenes per draw, the experiment's first, [0, 1000]; 0 (or more than it runs): all
   std::vector<trial::Method> planners;  ///< each one of the experiment's planners
   sim::CellUncertainty cell;            ///< the distribution (its draw unused)
   bool on() const { return draws > 0; }

@@ -64,8 +64,8 @@ struct KinectNoiseConfig {
   double edge_jump_m = 0.02;
   /// Invalidate pixels the projector cannot light (shadows beside depth edges).
   bool projector_shadows = true;
-  /// The axial sigma (step 4) times this, in [0, 5]: a sensor noisier or
-  /// quieter than the model's (the cell's uncertainty band).
+  /// kKinectV1 only: the axial sigma (step 4) times this, in [0, 5]: a
+  /// sensor noisier or quieter than the model's (the cell's uncertainty band).
   double axial_scale = 1.0;
 
   /// Throws std::invalid_argument naming the first offending field.

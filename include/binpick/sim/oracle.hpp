@@ -103,13 +103,17 @@ class OraclePlanner final : public trial::GraspPlanner {
 /// pad height.
 double tcp_z_for_pads_at(double centre_z, double top, double deepest, double floor_z, const OracleConfig& config);
 
-/// Another planner's grasps executed with the oracle's pad height: each
-/// grasp's finger depth is set so that the pads meet the true centre of mass
-/// of the object under its palm point (TrialCell::object_near), within the
-/// gripper's reach (config.gripper.max_finger_depth_m) below the palm point
-/// and never nearer the floor than the attempt allows. A grasp over no
-/// object keeps its own. The gap ledger's cross row (results/gap.md):
-/// GDI's grasp, the oracle's execution. Simulation only.
+/// Another planner's grasps executed the way the oracle's are (the gap
+/// ledger's cross row, results/gap.md: GDI's grasp, the oracle's
+/// execution). For each grasp on an object (TrialCell::object_near of its
+/// palm point): the finger depth that puts the pads at the height of the
+/// object's true centre of mass (tcp_z_for_pads_at, within the gripper's
+/// reach, config.gripper.max_finger_depth_m), but no deeper than the planner
+/// found the fingers free (its own finger depth, at least the attempt's
+/// minimum); and the opening the object needs: twice the farthest it reaches
+/// from the palm point along the closing line, above the fingertips (the
+/// attempt, told not to open fully, adds its margin). A grasp over no object
+/// keeps its own. Simulation only.
 class CentreOfMassPads final : public trial::GraspPlanner {
  public:
   /// `cell` must outlive the planner; `inner` nullptr: binpick::plan() on the frame.

@@ -47,11 +47,13 @@ struct TrialCellConfig {
 /// measured (issue 39 item 6): the objects' friction and mass, the camera's
 /// calibration, the depth noise. The identity leaves the cell as it is.
 struct CellVariation {
-  double friction_scale = 1.0;  ///< the objects' sliding friction times this, [0.1, 3]
+  double friction_scale = 1.0;  ///< every geom's sliding friction times this (every contact's), [0.1, 3]
   double mass_scale = 1.0;      ///< the objects' mass and inertia times this, [0.1, 3]
   double noise_scale = 1.0;     ///< the depth noise's axial sigma times this (KinectNoiseConfig), [0, 5]
   /// The camera pose the planner is given against the true one (a
-  /// calibration error): X_believed = camera_error * X_true, world frame.
+  /// calibration error) in the camera's own frame: X_believed = X_true *
+  /// camera_error (a rotation about its optical centre, a shift along its
+  /// axes).
   Eigen::Isometry3d camera_error = Eigen::Isometry3d::Identity();
   /// "friction x1.12, mass x0.93, noise x1.05, camera 2.1 mm 0.6 deg".
   std::string text() const;
@@ -168,8 +170,9 @@ class TrialCell final : public trial::DepthSource,
   const CellVariation& variation() const { return variation_; }
 
   const TrialCellConfig& config() const { return config_; }
-  /// The Kinect's model and the task-space's region in its image (what
-  /// capture() returns with each frame), without rendering.
+  /// The Kinect's true model and the task-space's region in its image
+  /// (what capture() returns with each frame, but for a camera error that
+  /// vary() set), without rendering.
   const CameraModel& kinect_model() const { return camera_model_; }
   const RegionOfInterest& roi() const { return roi_; }
   /// Closed wider than this is holding() [m].

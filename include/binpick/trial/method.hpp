@@ -35,11 +35,13 @@ namespace binpick::trial {
 /// descent and how deep the pads go. The cross rows of the gap ledger
 /// execute one method's grasp the way another's is (results/gap.md).
 enum class Execution {
-  kOwn,         ///< the method's own: GDI's for the core's planners, the oracle's for the oracle and GDI+
+  kOwn,         ///< the method's own: GDI's for the core's planners (GDI+ opens to its planned width), the
+                ///< oracle's for the oracle
   kGdi,         ///< GDI's: the full stroke; the fingertips as deep as they are free, up to the gripper's
                 ///< max_finger_depth_m below the palm point (and at least the attempt's min_finger_depth_m)
-  kOracle,      ///< the oracle's: the planned opening plus the attempt's margin; the pads at the height of
-                ///< the true centre of mass of the object under the palm point (simulation only)
+  kOracle,      ///< the oracle's: the object's true extent about the palm point plus the attempt's margin; the
+                ///< pads at the height of its true centre of mass, no deeper than the planner found the
+                ///< fingers free (sim::CentreOfMassPads; simulation only)
   kLineLength,  ///< the paper's: the fingers opened to l_v (the planned line in metres at the palm's depth),
                 ///< no margin; the depth GDI's
 };

@@ -78,7 +78,7 @@ std::vector<OutcomeStats> outcome_stats(const std::vector<ExperimentSummaryInput
 /// scenes the draws ran on. Over the draws: the median and the 5th and 95th
 /// percentiles (linear interpolation between order statistics).
 struct BandStats {
-  std::string table;       ///< "I" or "II"
+  std::string table;       ///< "I", "II", "III" or "extra"
   std::string experiment;  ///< "" for the table's pooled runs
   std::string label;
   std::string planner;
@@ -89,8 +89,8 @@ struct BandStats {
   double median = 0.0, low = 0.0, high = 0.0;  ///< fractions
   std::optional<double> paper;  ///< the paper's alpha (the table's: the mean of its rows), fraction
 };
-/// Every (experiment, planner) of Tables I and II with band runs, each
-/// table's pooled rows after its experiments.
+/// Every (experiment, planner) with band runs, by table (I, II, III, the
+/// others), each table's pooled rows after its experiments.
 std::vector<BandStats> band_stats(const std::vector<ExperimentSummaryInput>& experiments);
 /// The p-quantile (p in [0, 1]) of `values` by linear interpolation between
 /// order statistics (R's type 7); NaN for none.
